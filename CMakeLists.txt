@@ -1,0 +1,94 @@
+cmake_minimum_required(VERSION 3.25)
+project(impnav VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Robot-arm control with reactive collision avoidance by artificial impedance")
+
+option(IMPNAV_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(IMPNAV_BUILD_BENCH "Build the Google Benchmark binary" ON)
+option(IMPNAV_BUILD_EXAMPLES "Build the numbered examples" ON)
+option(IMPNAV_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+option(IMPNAV_WARNINGS_AS_ERRORS "Treat warnings on impnav's own targets as errors" OFF)
+option(IMPNAV_NATIVE "Compile with -march=native (local benchmarking only; not portable)" OFF)
+option(IMPNAV_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Warnings and sanitizer flags go on our own targets only (never global: they must not leak into
+# projects that use the library).
+add_library(impnav_warnings INTERFACE)
+target_compile_options(impnav_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion $<$<BOOL:${IMPNAV_WARNINGS_AS_ERRORS}>:-Werror>)
+add_library(impnav_build_flags INTERFACE)
+if(IMPNAV_NATIVE)
+  target_compile_options(impnav_build_flags INTERFACE -march=native)
+endif()
+if(IMPNAV_SANITIZE)
+  target_compile_options(impnav_build_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  target_link_options(impnav_build_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+file(GLOB_RECURSE IMPNAV_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(impnav ${IMPNAV_SOURCES})
+add_library(impnav::impnav ALIAS impnav)
+target_compile_features(impnav PUBLIC cxx_std_20)
+target_include_directories(impnav PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(impnav PUBLIC Eigen3::Eigen
+  PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json
+  $<BUILD_INTERFACE:impnav_warnings> $<BUILD_INTERFACE:impnav_build_flags>)
+set_target_properties(impnav PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_executable(impnav_cli)
+file(GLOB IMPNAV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/impnav/*.cpp)
+target_sources(impnav_cli PRIVATE ${IMPNAV_CLI_SOURCES})
+set_target_properties(impnav_cli PROPERTIES OUTPUT_NAME impnav)
+target_link_libraries(impnav_cli PRIVATE impnav CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
+  yaml-cpp impnav_warnings impnav_build_flags)
+# The CLI finds the bundled scenarios next to the sources when run from the build tree, and under
+# share/impnav when installed.
+target_compile_definitions(impnav_cli PRIVATE
+  IMPNAV_SOURCE_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/scenarios"
+  IMPNAV_INSTALL_SCENARIOS="${CMAKE_INSTALL_PREFIX}/share/impnav/scenarios")
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS impnav EXPORT impnavTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS impnav_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/impnav/scenarios)
+install(EXPORT impnavTargets NAMESPACE impnav:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/impnav)
+configure_package_config_file(cmake/impnavConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/impnavConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/impnav)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/impnavConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/impnavConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/impnavConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/impnav)
+
+if(IMPNAV_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(IMPNAV_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(IMPNAV_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(IMPNAV_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,17 @@
+// The impnav command line: one function per subcommand, each in its own file, registering its
+// options on the CLI11 app. main.cpp maps every failure onto the documented exit statuses:
+// 0 success, 2 bad input (nothing written), 3 a run that blew up.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace impnav::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitRunFailed = 3;
+
+// Each add* registers a subcommand; its callback stores the exit status in `status`.
+void addInspectCommand(CLI::App& app, int& status);
+
+}  // namespace impnav::cli

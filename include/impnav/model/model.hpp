@@ -1,0 +1,46 @@
+// The constant model of an arm: a serial chain of revolute joints with rigid bodies.
+//
+// Built once from ArmParameters (parameters.hpp); every algorithm takes `const Model<N>&`.
+// Frames follow the modified Denavit–Hartenberg convention of the thesis (A.1.1): frame i sits at
+// joint i and rotates with it about its own z axis. A later arm is data for buildModel, not code.
+#pragma once
+
+#include <array>
+
+#include "impnav/core/types.hpp"
+#include "impnav/model/parameters.hpp"
+
+namespace impnav {
+
+template <int N>
+struct Model {
+  static constexpr int dof = N;
+
+  ArmParameters<N> params;          // what the model was built from (limits, friction, kind)
+
+  // joint i: pose of frame i in frame i-1 (frame -1 = base) at q_i = 0; joint axis = local z
+  std::array<Mat3, N> joint_rotation{};  // (i-1)_R_i at q_i = 0
+  std::array<Vec3, N> joint_origin{};    // origin of frame i in frame i-1 [m]
+
+  // body i, rigidly attached to frame i (the payload is folded into the last body)
+  std::array<double, N> body_mass{};     // [kg]
+  std::array<Vec3, N> body_com{};        // COM in frame i [m]
+  std::array<Mat3, N> body_inertia{};    // rotational inertia about the COM, frame i [kg m^2]
+
+  Vec3 tool = Vec3::Zero();              // tool point in frame N-1 [m]
+  Vec3 gravity = Vec3::Zero();           // base frame [m/s^2]
+};
+
+// Checks the parameters (finite, positive masses and lengths, ordered limits, ...) and builds
+// the chain. Throws impnav::Error naming the offending parameter.
+template <int N>
+Model<N> buildModel(const ArmParameters<N>& params);
+
+// Validation alone, for loaders that want the message before building.
+template <int N>
+void checkParameters(const ArmParameters<N>& params);
+
+inline Model<2> planar2Model() { return buildModel(planar2Parameters()); }
+inline Model<3> elbow3Model() { return buildModel(elbow3Parameters()); }
+
+}  // namespace impnav

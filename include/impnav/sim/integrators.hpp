@@ -1,0 +1,41 @@
+// Fixed-step integration of the plant q̈ = M⁻¹ (τ − C q̇ − G − F), τ held over the step.
+//
+//   euler          the thesis' scheme, A.1.6.2–3 (and the Fortran ARMDYN):
+//                  q̇' = q̇ + q̈ dt,   q' = q + q̇ dt + ½ q̈ dt²
+//   semi_implicit  symplectic Euler: q̇' = q̇ + q̈ dt,   q' = q + q̇' dt
+//   rk4            classical 4th-order Runge–Kutta on (q, q̇)
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+#include "impnav/core/types.hpp"
+#include "impnav/model/model.hpp"
+
+namespace impnav {
+
+enum class Integrator { euler, semi_implicit, rk4 };
+
+std::string_view toString(Integrator integrator);
+std::optional<Integrator> parseIntegrator(std::string_view name);
+
+template <int N>
+struct PlantState {
+  Vec<N> q = Vec<N>::Zero();   // joint angles [rad]
+  Vec<N> qd = Vec<N>::Zero();  // joint rates [rad/s]
+  double t = 0.0;              // time [s]
+};
+
+// Actuator saturation: each τ_i clipped to [-tau_max_i, tau_max_i] (physical clipping).
+template <int N>
+Vec<N> clipTorque(const ArmParameters<N>& params, const Vec<N>& tau) {
+  return tau.cwiseMax(-params.tau_max).cwiseMin(params.tau_max);
+}
+
+// Advances the state by dt with the torque τ the actuators apply (already clipped). Returns the
+// acceleration at the start of the step [rad/s^2]. Allocates nothing.
+template <int N>
+Vec<N> integrate(const Model<N>& model, PlantState<N>& state, const Vec<N>& tau, double dt,
+                 Integrator integrator);
+
+}  // namespace impnav

@@ -1,0 +1,61 @@
+#include "impnav/sim/integrators.hpp"
+
+#include "impnav/model/dynamics.hpp"
+
+namespace impnav {
+
+std::string_view toString(Integrator integrator) {
+  switch (integrator) {
+    case Integrator::euler: return "euler";
+    case Integrator::semi_implicit: return "semi_implicit";
+    case Integrator::rk4: return "rk4";
+  }
+  return "?";
+}
+
+std::optional<Integrator> parseIntegrator(std::string_view name) {
+  if (name == "euler") return Integrator::euler;
+  if (name == "semi_implicit") return Integrator::semi_implicit;
+  if (name == "rk4") return Integrator::rk4;
+  return std::nullopt;
+}
+
+template <int N>
+Vec<N> integrate(const Model<N>& model, PlantState<N>& s, const Vec<N>& tau, double dt,
+                 Integrator integrator) {
+  const Vec<N> qdd = forwardDynamics(model, s.q, s.qd, tau);
+  switch (integrator) {
+    case Integrator::euler: {
+      const Vec<N> qd0 = s.qd;
+      s.qd = qd0 + qdd * dt;
+      s.q = s.q + qd0 * dt + 0.5 * qdd * dt * dt;
+      break;
+    }
+    case Integrator::semi_implicit: {
+      s.qd = s.qd + qdd * dt;
+      s.q = s.q + s.qd * dt;
+      break;
+    }
+    case Integrator::rk4: {
+      const Vec<N> q0 = s.q, v0 = s.qd;
+      const Vec<N>& a1 = qdd;
+      const Vec<N> v1 = v0;
+      const Vec<N> q2 = q0 + 0.5 * dt * v1, v2 = v0 + 0.5 * dt * a1;
+      const Vec<N> a2 = forwardDynamics(model, q2, v2, tau);
+      const Vec<N> q3 = q0 + 0.5 * dt * v2, v3 = v0 + 0.5 * dt * a2;
+      const Vec<N> a3 = forwardDynamics(model, q3, v3, tau);
+      const Vec<N> q4 = q0 + dt * v3, v4 = v0 + dt * a3;
+      const Vec<N> a4 = forwardDynamics(model, q4, v4, tau);
+      s.q = q0 + (dt / 6.0) * (v1 + 2.0 * v2 + 2.0 * v3 + v4);
+      s.qd = v0 + (dt / 6.0) * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+      break;
+    }
+  }
+  s.t += dt;
+  return qdd;
+}
+
+template Vec<2> integrate(const Model<2>&, PlantState<2>&, const Vec<2>&, double, Integrator);
+template Vec<3> integrate(const Model<3>&, PlantState<3>&, const Vec<3>&, double, Integrator);
+
+}  // namespace impnav
