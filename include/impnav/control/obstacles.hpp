@@ -1,0 +1,53 @@
+// Obstacles and the proximity sensor: the closest point of the closest obstacle surface.
+//
+// Spheres for elbow3, circles (in the arm's plane) for planar2. The sensor reports, like the
+// thesis' Fortran (R3DIMP, loop 231–232), the point of each surface nearest the tool point and
+// keeps the nearest of those. Ties (equal distances to within 1e-12 m) go to the obstacle listed
+// first: deterministic, and independent of the order in which floating-point noise would break
+// them.
+#pragma once
+
+#include <cmath>
+#include <limits>
+#include <span>
+
+#include "impnav/core/types.hpp"
+
+namespace impnav {
+
+template <int N>
+struct Obstacle {
+  Vec<N> center = Vec<N>::Zero();  // [m]
+  double radius = 0.0;             // [m], > 0
+};
+
+template <int N>
+struct SensedPoint {
+  bool valid = false;               // false when there are no obstacles
+  int index = -1;                   // which obstacle
+  Vec<N> point = Vec<N>::Zero();    // closest surface point Xo [m]
+  Vec<N> normal = Vec<N>::Zero();   // unit vector from the surface toward the tool (outward) [-]
+  double distance = std::numeric_limits<double>::infinity();  // signed: < 0 inside [m]
+};
+
+// Closest surface point over all obstacles. Allocates nothing. When the tool is exactly at a
+// centre the outward normal is undefined; +x is used (a measure-zero case, flagged by distance).
+template <int N>
+SensedPoint<N> senseClosest(std::span<const Obstacle<N>> obstacles, const Vec<N>& x) {
+  SensedPoint<N> best;
+  for (int i = 0; i < static_cast<int>(obstacles.size()); ++i) {
+    const Obstacle<N>& o = obstacles[i];
+    const Vec<N> d = x - o.center;
+    const double dn = d.norm();
+    const double dist = dn - o.radius;
+    if (best.valid && !(dist < best.distance - 1e-12)) continue;
+    best.valid = true;
+    best.index = i;
+    best.distance = dist;
+    best.normal = dn > 0.0 ? Vec<N>(d / dn) : Vec<N>(Vec<N>::UnitX());
+    best.point = o.center + o.radius * best.normal;
+  }
+  return best;
+}
+
+}  // namespace impnav
