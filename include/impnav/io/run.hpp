@@ -1,0 +1,31 @@
+// Running scenarios and writing their outputs (shared/spec/scenario.md, "What a run writes").
+//
+// runScenario simulates one loaded scenario and writes DIR/<name>/{trajectory.csv, summary.json}
+// (each written to a temporary name and renamed, so an interrupted run never leaves a complete-
+// looking truncated file), and, unless disabled, the pictures.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "impnav/io/scenario.hpp"
+
+namespace impnav {
+
+struct RunOptions {
+  bool plots = true;                       // also draw the run's pictures (gnuplot)
+  std::function<void(double)> progress;    // called with the fraction done (0..1), may be empty
+};
+
+struct RunOutcome {
+  std::string name;                 // scenario name
+  std::filesystem::path dir;        // DIR/<name>
+  int status = 0;                   // 0 ran to its end, 3 blew up (summary.json "error" set)
+  std::string error;                // reason when status != 0
+};
+
+RunOutcome runScenario(const AnyScenario& scenario, const std::filesystem::path& out_root,
+                       const RunOptions& options = {});
+
+}  // namespace impnav
