@@ -47,8 +47,8 @@ struct SingularityParams {
 
 struct ControllerParams {
   ControllerType type = ControllerType::impedance;
-  double stiffness = 4.0;          // K [1/s^2] (joint_pd: Kp [1/s^2 per unit joint inertia])
-  double damping = 4.0;            // B [1/s]   (joint_pd: Kv)
+  double stiffness = 4.0;          // K [N/m per kg = 1/s^2]   (joint_pd: Kp [N m/rad])
+  double damping = 4.0;            // B [N/(m/s) per kg = 1/s] (joint_pd: Kv [N m s/rad])
   RepulsionParams repulsion;
   double joint_limit_damping = 0.0;  // Kq [N m s/rad], eq. 3.3.1; 0 = off
   Saturation saturation = Saturation::none;

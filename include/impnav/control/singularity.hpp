@@ -1,0 +1,52 @@
+// A damped inverse of the tool Jacobian that stays bounded through singularities.
+//
+// Damped least squares with a variable damping factor (Nakamura & Hanafusa 1986; Maciejewski &
+// Klein 1988): with σmin the smallest singular value of J,
+//   λ² = 0                         if σmin ≥ ε   (the exact inverse: J# = J⁻¹)
+//   λ² = λmax² (1 − (σmin/ε)²)     if σmin < ε
+//   J# v = Jᵀ (J Jᵀ + λ² I)⁻¹ v
+// so that ‖J#‖ ≤ max(1/ε, 1/(2 λmax)) everywhere and no determinant is ever divided by.
+// elbow3 is singular at q3 = 0 (stretched, also its joint limit) and with the tool on the base
+// axis; planar2 at q2 = 0, ±π. Defaults: ε = λmax = 0.005 m/rad (SingularityParams).
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+
+#include "impnav/control/params.hpp"
+#include "impnav/core/types.hpp"
+
+namespace impnav {
+
+template <int N>
+struct DampedInverse {
+  Mat<N> J;              // the Jacobian (N x N) [m/rad]
+  double sigma_min = 0;  // smallest singular value of J [m/rad]
+  double lambda2 = 0;    // λ² [m²/rad²]; 0 = exact inverse
+
+  DampedInverse(const Mat<N>& jacobian, const SingularityParams& p) : J(jacobian) {
+    const Mat<N> JJt = J * J.transpose();
+    Eigen::SelfAdjointEigenSolver<Mat<N>> eig;
+    eig.computeDirect(JJt, Eigen::EigenvaluesOnly);
+    const double ev = std::max(eig.eigenvalues()[0], 0.0);
+    sigma_min = std::sqrt(ev);
+    if (sigma_min < p.threshold) {
+      const double r = sigma_min / p.threshold;
+      lambda2 = p.max_damping * p.max_damping * (1.0 - r * r);
+    }
+  }
+
+  bool damped() const { return lambda2 > 0.0; }
+
+  // J# v: joint increment for the task-space vector v.
+  Vec<N> solve(const Vec<N>& v) const {
+    if (lambda2 == 0.0) return J.partialPivLu().solve(v);
+    const Mat<N> A = J * J.transpose() + lambda2 * Mat<N>::Identity();
+    return J.transpose() * A.llt().solve(v);
+  }
+};
+
+}  // namespace impnav

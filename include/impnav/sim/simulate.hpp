@@ -1,0 +1,75 @@
+// The closed loop of one scenario: sense → control → actuators → dynamics → integrate → check.
+//
+// The plant is always the arm as specified (the scenario's `robot`); the controller runs on its
+// own copy of the model and compensates what `controller.compensation` says. Every step is
+// checked: a state that stops being finite, or a joint rate beyond kMaxJointRate, ends the run
+// with status 3 and a reason; nothing non-finite is ever recorded.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "impnav/control/flags.hpp"
+#include "impnav/control/navigation.hpp"
+#include "impnav/io/scenario.hpp"
+
+namespace impnav {
+
+inline constexpr double kMaxJointRate = 1e4;  // [rad/s]: beyond this the integration diverged
+
+template <int N>
+struct StepRecord {
+  double t = 0.0;                  // [s]
+  Vec<N> x, target, q, qd, tau;    // tool [m], target [m], joints [rad], rates [rad/s], applied τ [N m]
+  bool has_obstacles = false;
+  double clearance = 0.0;          // nearest obstacle surface [m] (valid when has_obstacles)
+  Vec<N> sensed;                   // closest sensed surface point [m] (valid when has_obstacles)
+  ControlMode mode = ControlMode::impedance;
+  std::uint32_t flags = 0;         // StepFlag bits
+};
+
+struct RunError {
+  long step = 0;       // the step whose state failed the check
+  double time = 0.0;   // [s]
+  std::string reason;
+};
+
+// The metrics of summary.json (docs/outputs.md), over every step (not only recorded ones).
+struct RunMetrics {
+  bool reached = false;
+  std::optional<double> time_to_reach;   // [s]
+  double final_error = 0.0;              // [m]
+  std::optional<double> min_clearance;   // [m]
+  std::vector<double> max_abs_torque;    // applied, per joint [N m]
+  std::vector<double> max_commanded_torque;  // before clipping, per joint [N m]
+  bool torque_limit_exceeded = false;
+  std::optional<double> max_path_deviation;  // [m], static targets
+  double path_length = 0.0;              // [m]
+  double max_joint_limit_excursion = 0.0;  // [rad]
+  bool trap_detected = false;
+  double navigation_time = 0.0;          // [s]
+  long steps = 0;
+  double wall_time_s = 0.0;
+  std::optional<double> overshoot;       // [m], static targets
+  std::optional<double> max_tracking_error_last_period;  // [m], moving targets
+  std::array<long, kFlagCount> flag_steps{};  // steps with each flag
+  int status = 0;                        // 0 ran to its end, 3 blew up
+  std::optional<RunError> error;
+};
+
+template <int N>
+struct SimResult {
+  std::vector<StepRecord<N>> records;
+  RunMetrics metrics;
+};
+
+// Runs the scenario. `progress` (may be empty) gets the fraction done now and then.
+template <int N>
+SimResult<N> simulate(const Scenario<N>& scenario,
+                      const std::function<void(double)>& progress = {});
+
+}  // namespace impnav

@@ -1,0 +1,164 @@
+#include "impnav/sim/simulate.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "impnav/control/controller.hpp"
+#include "impnav/sim/integrators.hpp"
+
+namespace impnav {
+namespace {
+
+template <int N>
+double segmentDistance(const Vec<N>& p, const Vec<N>& a, const Vec<N>& b) {
+  const Vec<N> d = b - a;
+  const double dd = d.squaredNorm();
+  const double s = dd > 0.0 ? std::clamp((p - a).dot(d) / dd, 0.0, 1.0) : 0.0;
+  return (a + s * d - p).norm();
+}
+
+template <int N>
+std::optional<std::string> stateFault(const PlantState<N>& s) {
+  if (!s.q.allFinite() || !s.qd.allFinite()) return std::string("the state is no longer finite");
+  for (int i = 0; i < N; ++i) {
+    if (std::abs(s.qd[i]) > kMaxJointRate)
+      return fmt::format(
+          "joint rate |qd{}| = {:.3g} rad/s exceeds {:g} rad/s: the integration is unstable "
+          "(dt too large for the gains?)",
+          i + 1, std::abs(s.qd[i]), kMaxJointRate);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+template <int N>
+SimResult<N> simulate(const Scenario<N>& sc, const std::function<void(double)>& progress) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const Model<N> plant = buildModel(sc.arm);
+  const Model<N>& controller_model = plant;  // compensation errors live in the parameters
+  const std::span<const Obstacle<N>> obstacles(sc.obstacles);
+
+  SimResult<N> res;
+  RunMetrics& m = res.metrics;
+  const long n_steps = std::max(1L, std::lround(sc.duration / sc.dt));
+  const int every = std::max(1, sc.record_every);
+  res.records.reserve(static_cast<std::size_t>(n_steps / every + 2));
+  m.max_abs_torque.assign(N, 0.0);
+  m.max_commanded_torque.assign(N, 0.0);
+
+  const bool static_target = sc.target.motion == TargetMotion::fixed;
+  const Vec<N> start_x = sc.start_x;
+  const Vec<N> goal = sc.target.position;
+  const double approach = (goal - start_x).norm();
+  const Vec<N> axis = approach > 0.0 ? Vec<N>((goal - start_x) / approach) : Vec<N>::Zero();
+  if (static_target) {
+    m.max_path_deviation = 0.0;
+    m.overshoot = 0.0;
+  }
+  double window = 2.0;
+  if (sc.target.motion == TargetMotion::circle && sc.target.omega != 0.0)
+    window = 2.0 * kPi / std::abs(sc.target.omega);
+  const double window_start = static_cast<double>(n_steps) * sc.dt - window;
+  if (!static_target) m.max_tracking_error_last_period = 0.0;
+
+  PlantState<N> state;
+  state.q = sc.start_q;
+  ControlState<N> cstate;
+  ArmTerms<N> terms;
+  bool inside = false;
+  double inside_since = 0.0;
+  Vec<N> x_prev = start_x;
+  const long progress_every = std::max(1L, n_steps / 200);
+
+  for (long k = 0; k <= n_steps; ++k) {
+    const double t = static_cast<double>(k) * sc.dt;
+    const ControlOutput<N> out = controlStep<N>(controller_model, sc.controller, sc.target, obstacles,
+                                                state.q, state.qd, t, sc.dt, cstate, terms);
+    if (out.flags & kFlagClamped) {
+      m.status = 3;
+      m.error = RunError{k, t, "the controller's torque is not finite (gains too large?)"};
+      break;
+    }
+    std::uint32_t flags = out.flags;
+    const Vec<N> tau = clipTorque(sc.arm, out.tau);
+    for (int i = 0; i < N; ++i) {
+      const double cmd = std::abs(out.tau[i]);
+      if (cmd > sc.arm.tau_max[i] * (1.0 + 1e-12)) {
+        flags |= kFlagSaturated;
+        m.torque_limit_exceeded = true;
+      }
+      m.max_commanded_torque[i] = std::max(m.max_commanded_torque[i], cmd);
+      m.max_abs_torque[i] = std::max(m.max_abs_torque[i], std::abs(tau[i]));
+      m.max_joint_limit_excursion =
+          std::max({m.max_joint_limit_excursion, state.q[i] - sc.arm.q_max[i], sc.arm.q_min[i] - state.q[i]});
+    }
+    for (int b = 0; b < kFlagCount; ++b)
+      if (flags & (1u << b)) ++m.flag_steps[b];
+
+    // Metrics of this state.
+    const Vec<N>& x = out.x;
+    const double err = (x - out.target).norm();
+    if (err <= sc.tolerance) {
+      if (!inside) inside_since = t;
+      inside = true;
+    } else {
+      inside = false;
+    }
+    m.final_error = err;
+    if (out.sensed.valid)
+      m.min_clearance = m.min_clearance ? std::min(*m.min_clearance, out.sensed.distance)
+                                        : out.sensed.distance;
+    if (static_target) {
+      m.max_path_deviation = std::max(*m.max_path_deviation, segmentDistance<N>(x, start_x, goal));
+      m.overshoot = std::max(*m.overshoot, (x - start_x).dot(axis) - approach);
+    } else if (t >= window_start - 1e-12) {
+      m.max_tracking_error_last_period = std::max(*m.max_tracking_error_last_period, err);
+    }
+    m.path_length += (x - x_prev).norm();
+    x_prev = x;
+    if (out.mode == ControlMode::navigation && k < n_steps) m.navigation_time += sc.dt;
+
+    if (k % every == 0 || k == n_steps) {
+      StepRecord<N> r;
+      r.t = t;
+      r.x = x;
+      r.target = out.target;
+      r.q = state.q;
+      r.qd = state.qd;
+      r.tau = tau;
+      r.has_obstacles = out.sensed.valid;
+      r.clearance = out.sensed.distance;
+      r.sensed = out.sensed.point;
+      r.mode = out.mode;
+      r.flags = flags;
+      res.records.push_back(r);
+    }
+    if (k == n_steps) break;
+
+    integrate(plant, state, tau, sc.dt, sc.integrator);
+    m.steps = k + 1;
+    if (auto fault = stateFault(state)) {
+      m.status = 3;
+      m.error = RunError{k + 1, static_cast<double>(k + 1) * sc.dt, *fault};
+      break;
+    }
+    if (progress && k % progress_every == 0) progress(static_cast<double>(k) / static_cast<double>(n_steps));
+  }
+  m.trap_detected = cstate.nav.trap_detected;
+  m.reached = inside && m.status == 0;
+  if (m.reached) m.time_to_reach = inside_since;
+  if (m.overshoot) m.overshoot = std::max(*m.overshoot, 0.0);
+  m.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  if (progress) progress(1.0);
+  return res;
+}
+
+template SimResult<2> simulate(const Scenario<2>&, const std::function<void(double)>&);
+template SimResult<3> simulate(const Scenario<3>&, const std::function<void(double)>&);
+
+}  // namespace impnav
