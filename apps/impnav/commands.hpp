@@ -13,5 +13,6 @@ inline constexpr int kExitRunFailed = 3;
 
 // Each add* registers a subcommand; its callback stores the exit status in `status`.
 void addInspectCommand(CLI::App& app, int& status);
+void addRunCommand(CLI::App& app, int& status);
 
 }  // namespace impnav::cli

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int status = impnav::cli::kExitOk;
   impnav::cli::addInspectCommand(app, status);
+  impnav::cli::addRunCommand(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

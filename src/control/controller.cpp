@@ -11,6 +11,7 @@
 #include "impnav/control/singularity.hpp"
 #include "impnav/model/dynamics.hpp"
 #include "impnav/model/inverse_kinematics.hpp"
+#include "impnav/model/kinematics.hpp"
 
 namespace impnav {
 namespace {
@@ -116,6 +117,18 @@ ControlOutput<N> controlStep(const Model<N>& model, const ControllerParams& p,
     if (Jinv.damped()) out.flags |= kFlagSingular;
     const DecouplingTorque<N> dec = decouplingTorque<N>(terms, Jinv, p.compensation, arm, qd, F);
     tau_force = dec.force_part;
+    if (Jinv.damped() && p.singularity.escape) {
+      const Vec<N> grad = detJacobianGradient<N>(q, [&](const Vec<N>& qq) { return toolJacobian(model, qq); });
+      const double gn = grad.norm();
+      double reach = 0.0;
+      for (const auto& link : arm.links) reach += link.length;
+      if (gn > 0.0 && reach > 0.0) {
+        const double fade = 1.0 - Jinv.sigma_min / p.singularity.threshold;
+        const Vec<N> qdd_escape = (fade * F.norm() / reach / gn) * grad;
+        const double s = p.compensation.inertia_identity ? 1.0 : p.compensation.inertia_scale;
+        tau_force += s * (terms.M * qdd_escape);
+      }
+    }
     tau_bias = dec.bias_part + damper;
     out.force = F;
   }

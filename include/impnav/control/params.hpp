@@ -43,6 +43,8 @@ struct SingularityParams {
   double threshold = 0.005;    // ε, smallest singular value of J where damping starts [m/rad]
                                // (elbow3: |q3| < ~2 deg, or the tool within ~5 mm of the base axis)
   double max_damping = 0.005;  // λmax, the damping at σmin = 0 [m/rad]
+  bool escape = true;          // inside the damped region, also push the joints out of the
+                               // singularity toward the IK branch (det J > 0); see singularity.hpp
 };
 
 struct ControllerParams {

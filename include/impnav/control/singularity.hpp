@@ -8,6 +8,13 @@
 // so that ‖J#‖ ≤ max(1/ε, 1/(2 λmax)) everywhere and no determinant is ever divided by.
 // elbow3 is singular at q3 = 0 (stretched, also its joint limit) and with the tool on the base
 // axis; planar2 at q2 = 0, ±π. Defaults: ε = λmax = 0.005 m/rad (SingularityParams).
+//
+// Damping alone cannot leave a singularity: at σmin = 0 neither J# nor Jᵀ passes any force along
+// the singular direction (a stretched arm cannot be pulled in by a force along it). So inside the
+// damped region the controller adds a joint acceleration along the gradient of det J, toward the
+// side of the thesis' inverse-kinematics branch (det J > 0 for both arms: elbow3 q3 < 0, planar2
+// q2 > 0), scaled by (1 − σmin/ε) and by the commanded force, |F| / (L_total) [rad/s²]. It fades
+// out at the edge of the damped region, so normal tracking is exact.
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -48,5 +55,19 @@ struct DampedInverse {
     return J.transpose() * A.llt().solve(v);
   }
 };
+
+// ∇_q det J(q) by central differences (only evaluated inside the damped region).
+template <int N, class JacobianFn>
+Vec<N> detJacobianGradient(const Vec<N>& q, JacobianFn&& jacobian) {
+  constexpr double h = 1e-6;
+  Vec<N> g;
+  for (int i = 0; i < N; ++i) {
+    Vec<N> qp = q, qm = q;
+    qp[i] += h;
+    qm[i] -= h;
+    g[i] = (jacobian(qp).determinant() - jacobian(qm).determinant()) / (2.0 * h);
+  }
+  return g;
+}
 
 }  // namespace impnav

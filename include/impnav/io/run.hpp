@@ -14,7 +14,10 @@
 namespace impnav {
 
 struct RunOptions {
-  bool plots = true;                       // also draw the run's pictures (gnuplot)
+  bool plots = true;                       // also draw the run's pictures
+  // Draws the pictures of a run folder (trajectory.csv + summary.json already written); the CLI
+  // sets it to the gnuplot plotter (report/plot.hpp). Empty: no pictures.
+  std::function<void(const std::filesystem::path&)> plot;
   std::function<void(double)> progress;    // called with the fraction done (0..1), may be empty
 };
 

@@ -1,0 +1,187 @@
+#include "impnav/io/outputs.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include "impnav/core/error.hpp"
+
+namespace impnav {
+namespace {
+
+template <int N>
+nlohmann::ordered_json vecJson(const Vec<N>& v) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (int i = 0; i < N; ++i) a.push_back(v[i]);
+  return a;
+}
+
+nlohmann::ordered_json optJson(const std::optional<double>& v) {
+  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+}
+
+const char* motionName(TargetMotion m) {
+  switch (m) {
+    case TargetMotion::fixed: return "static";
+    case TargetMotion::line: return "line";
+    case TargetMotion::circle: return "circle";
+  }
+  return "?";
+}
+
+}  // namespace
+
+template <int N>
+std::string trajectoryCsv(const SimResult<N>& result) {
+  static constexpr const char* kAxis[3] = {"x", "y", "z"};
+  fmt::memory_buffer buf;
+  auto out = std::back_inserter(buf);
+  fmt::format_to(out, "t");
+  for (int i = 0; i < N; ++i) fmt::format_to(out, ",{}", kAxis[i]);
+  for (int i = 0; i < N; ++i) fmt::format_to(out, ",target_{}", kAxis[i]);
+  for (int i = 0; i < N; ++i) fmt::format_to(out, ",q{}", i + 1);
+  for (int i = 0; i < N; ++i) fmt::format_to(out, ",qd{}", i + 1);
+  for (int i = 0; i < N; ++i) fmt::format_to(out, ",tau{}", i + 1);
+  fmt::format_to(out, ",clearance,mode");
+  for (int i = 0; i < N; ++i) fmt::format_to(out, ",sensed_{}", kAxis[i]);
+  fmt::format_to(out, ",flags\n");
+  for (const StepRecord<N>& r : result.records) {
+    fmt::format_to(out, "{}", r.t);
+    for (int i = 0; i < N; ++i) fmt::format_to(out, ",{}", r.x[i]);
+    for (int i = 0; i < N; ++i) fmt::format_to(out, ",{}", r.target[i]);
+    for (int i = 0; i < N; ++i) fmt::format_to(out, ",{}", r.q[i]);
+    for (int i = 0; i < N; ++i) fmt::format_to(out, ",{}", r.qd[i]);
+    for (int i = 0; i < N; ++i) fmt::format_to(out, ",{}", r.tau[i]);
+    if (r.has_obstacles)
+      fmt::format_to(out, ",{}", r.clearance);
+    else
+      fmt::format_to(out, ",");
+    fmt::format_to(out, ",{}", toString(r.mode));
+    for (int i = 0; i < N; ++i) {
+      if (r.has_obstacles)
+        fmt::format_to(out, ",{}", r.sensed[i]);
+      else
+        fmt::format_to(out, ",");
+    }
+    fmt::format_to(out, ",{}\n", flagsText(r.flags));
+  }
+  return fmt::to_string(buf);
+}
+
+template <int N>
+nlohmann::ordered_json summaryJson(const Scenario<N>& sc, const SimResult<N>& result) {
+  const RunMetrics& m = result.metrics;
+  nlohmann::ordered_json j;
+  j["scenario"] = sc.name;
+  j["robot"] = sc.arm.name;
+  j["reached"] = m.reached;
+  j["time_to_reach"] = optJson(m.time_to_reach);
+  j["final_error"] = m.final_error;
+  j["min_clearance"] = optJson(m.min_clearance);
+  j["max_abs_torque"] = m.max_abs_torque;
+  j["torque_limit_exceeded"] = m.torque_limit_exceeded;
+  j["max_path_deviation"] = optJson(m.max_path_deviation);
+  j["path_length"] = m.path_length;
+  j["max_joint_limit_excursion"] = m.max_joint_limit_excursion;
+  j["trap_detected"] = m.trap_detected;
+  j["navigation_time"] = m.navigation_time;
+  j["steps"] = m.steps;
+  j["wall_time_s"] = m.wall_time_s;
+  // impnav's additions
+  j["status"] = m.status;
+  if (m.error) {
+    j["error"] = {{"step", m.error->step}, {"time", m.error->time}, {"reason", m.error->reason}};
+  } else {
+    j["error"] = nullptr;
+  }
+  j["description"] = sc.description;
+  j["dof"] = N;
+  j["start"] = vecJson<N>(sc.start_x);
+  j["start_joints"] = vecJson<N>(sc.start_q);
+  nlohmann::ordered_json target;
+  target["position"] = vecJson<N>(sc.target.position);
+  target["motion"] = motionName(sc.target.motion);
+  if (sc.target.motion == TargetMotion::circle) {
+    target["radius"] = sc.target.radius;
+    target["omega"] = sc.target.omega;
+  }
+  if (sc.target.motion == TargetMotion::line) target["velocity"] = vecJson<N>(sc.target.velocity);
+  j["target"] = target;
+  nlohmann::ordered_json obs = nlohmann::ordered_json::array();
+  for (const Obstacle<N>& o : sc.obstacles)
+    obs.push_back({{"center", vecJson<N>(o.center)}, {"radius", o.radius}});
+  j["obstacles"] = obs;
+  nlohmann::ordered_json limits = nlohmann::ordered_json::array(), tl = nlohmann::ordered_json::array();
+  for (int i = 0; i < N; ++i) {
+    limits.push_back({sc.arm.q_min[i], sc.arm.q_max[i]});
+    tl.push_back(std::isfinite(sc.arm.tau_max[i]) ? nlohmann::ordered_json(sc.arm.tau_max[i])
+                                                  : nlohmann::ordered_json(nullptr));
+  }
+  j["joint_limits"] = limits;
+  j["torque_limits"] = tl;
+  const ControllerParams& c = sc.controller;
+  nlohmann::ordered_json ctrl;
+  ctrl["type"] = c.type == ControllerType::impedance ? "impedance" : "joint_pd";
+  ctrl["stiffness"] = c.stiffness;
+  ctrl["damping"] = c.damping;
+  if (c.repulsion.enabled)
+    ctrl["repulsion"] = {{"gain", c.repulsion.gain}, {"range", c.repulsion.range},
+                         {"damping", c.repulsion.damping}};
+  else
+    ctrl["repulsion"] = nullptr;
+  ctrl["joint_limit_damping"] = c.joint_limit_damping;
+  ctrl["saturation"] = c.saturation == Saturation::rescale ? "rescale" : "none";
+  if (c.navigation.enabled)
+    ctrl["navigation"] = {{"gain", c.navigation.gain}, {"trap_speed", c.navigation.trap_speed},
+                          {"trap_time", c.navigation.trap_time}};
+  else
+    ctrl["navigation"] = nullptr;
+  ctrl["compensation"] = {
+      {"inertia", c.compensation.inertia_identity ? nlohmann::ordered_json("none")
+                                                  : nlohmann::ordered_json(c.compensation.inertia_scale)},
+      {"coriolis", c.compensation.coriolis},
+      {"gravity", c.compensation.gravity},
+      {"friction", c.compensation.friction}};
+  j["controller"] = ctrl;
+  j["simulation"] = {{"dt", sc.dt}, {"duration", sc.duration},
+                     {"integrator", std::string(toString(sc.integrator))},
+                     {"record_every", sc.record_every}};
+  j["tolerance"] = sc.tolerance;
+  j["overshoot"] = optJson(m.overshoot);
+  j["max_commanded_torque"] = m.max_commanded_torque;
+  j["max_tracking_error_last_period"] = optJson(m.max_tracking_error_last_period);
+  nlohmann::ordered_json fc;
+  for (int b = 0; b < kFlagCount; ++b) fc[flagName(b)] = m.flag_steps[b];
+  j["flags_count"] = fc;
+  return j;
+}
+
+void writeFileAtomically(const std::filesystem::path& file, const std::string& text) {
+  const std::filesystem::path tmp =
+      file.parent_path() / fmt::format(".{}.tmp-{}", file.filename().string(), ::getpid());
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) throw Error(fmt::format("{}: cannot write: {}", tmp.string(), std::strerror(errno)));
+  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  const bool closed = std::fclose(f) == 0;
+  if (!ok || !closed) {
+    std::remove(tmp.c_str());
+    throw Error(fmt::format("{}: write failed: {}", file.string(), std::strerror(errno)));
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, file, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw Error(fmt::format("{}: cannot rename into place: {}", file.string(), ec.message()));
+  }
+}
+
+template std::string trajectoryCsv(const SimResult<2>&);
+template std::string trajectoryCsv(const SimResult<3>&);
+template nlohmann::ordered_json summaryJson(const Scenario<2>&, const SimResult<2>&);
+template nlohmann::ordered_json summaryJson(const Scenario<3>&, const SimResult<3>&);
+
+}  // namespace impnav
