@@ -38,6 +38,7 @@ bool updateNavigation(const NavigationParams& np, const RepulsionParams& rp,
       nav.mode = ControlMode::navigation;
       nav.slow_time = 0.0;
       nav.trap_detected = true;
+      nav.axis = navigationAxis<N>(sensed.normal, xd - x);
       ++nav.episodes;
       return true;
     }
@@ -51,8 +52,7 @@ bool updateNavigation(const NavigationParams& np, const RepulsionParams& rp,
   }
   nav.slow_time = slow ? nav.slow_time + dt : 0.0;
   if (nav.slow_time >= np.trap_time) {
-    nav.side = -nav.side;
-    nav.has_direction = false;
+    nav.axis = -nav.axis;  // stalled: go round the other way
     nav.slow_time = 0.0;
   }
   return false;
@@ -101,7 +101,7 @@ ControlOutput<N> controlStep(const Model<N>& model, const ControllerParams& p,
     Vec<N> F;
     if (out.mode == ControlMode::navigation) {
       // Attraction and repulsion off; the tangential force and the damper B Ẋ (Fortran R3DC3).
-      const Vec<N> dir = navigationDirection<N>(out.sensed.normal, out.target - out.x, state.nav);
+      const Vec<N> dir = navigationDirection<N>(out.sensed.normal, state.nav);
       double magnitude = p.navigation.gain;
       if constexpr (N == 2) {
         // CNS (4.5.1): Kc |Rom| / R, Rom from the closest point to the tool.

@@ -5,17 +5,24 @@
 // the Fortran (tool moved < 1e-4 m per 4 ms step, in every axis, for 2 s), a trap is declared when
 // the tool speed stays below `trap_speed` for `trap_time` while it is inside an obstacle's range
 // and the line of sight to the target is blocked. Then attraction and repulsion are switched off
-// and a force tangent to the obstacle drives the tool around it:
-//   V1 = X − Xo (outward),  V2 = Xd − X,  N = V2 × V1,  Vs = V1 × N = V2 |V1|² − V1 (V1·V2)
+// and a force tangent to the closest obstacle drives the tool around it:
+//   V1 = X − Xo (outward),  V2 = Xd − X,  N = V2 × V1,  Vs = V1 × N
 //   SNS: Fs = Ks Vs/|Vs|            CNS: Fc = Kc (|Rom|/R) P,  P = Vs/|Vs| ⟂ Rom
-// (the vector form of Vs holds in the plane too, where it is the CNS direction P that turns
-// toward the target). Navigation ends when the straight segment X→Xd misses every obstacle.
+// Navigation ends when the straight segment X→Xd misses every obstacle.
 //
-// Where Vs vanishes (the target straight behind the obstacle) the previous direction, projected
-// onto the tangent, is kept; at the very first step a fixed side is chosen (in 3-D the tangent
-// closest to "up" +z, else +y; in 2-D the counter-clockwise tangent). If the tool stalls while
-// navigating (a joint limit, another obstacle), the side is reversed, "to seek a feasible path on
-// the other side of the obstacle" (thesis 4.5). So the scheme cannot stall for good.
+// The axis N is fixed when the trap is detected (N0 = V2 × V1 there) and kept for the whole
+// episode: the tool then follows the obstacles' "coast" with a constant sense of rotation, like a
+// wall follower, instead of re-aiming at the target at every step. Re-aiming (N recomputed each
+// step) wedges the tool into the concave seam between two touching obstacles (the trap of thesis
+// Fig. 4.3.1): the tangent of one circle that turns toward the target points into the other. With
+// a fixed sense the tangents of the two circles alternate and carry the tool along the seam and
+// around. In the plane N0 = ±z, which is exactly the CNS choice of P ⟂ Rom and its sign.
+//
+// Where N0 vanishes (the target straight behind the obstacle, V2 ∥ V1) a side is chosen: in 3-D
+// the axis that makes the tool go over the top (tangent nearest +z, else +y), in 2-D the counter-
+// clockwise sense. If the tool stalls while navigating (a joint limit, a corner), the sense is
+// reversed, "to seek a feasible path on the other side of the obstacle" (thesis 4.5). So the
+// scheme cannot stall for good.
 #pragma once
 
 #include <algorithm>
@@ -35,9 +42,7 @@ template <int N>
 struct NavigationState {
   ControlMode mode = ControlMode::impedance;
   double slow_time = 0.0;         // how long the tool has been still in a trap-like state [s]
-  double side = 1.0;              // +1 / −1: which way around the obstacle
-  bool has_direction = false;     // `direction` holds the last navigation direction
-  Vec<N> direction = Vec<N>::Zero();
+  Vec3 axis = Vec3::UnitZ();      // N0: the navigation rotates the tool about this axis [-]
   bool trap_detected = false;     // ever
   int episodes = 0;               // navigation episodes so far
 };
@@ -55,37 +60,39 @@ bool lineOfSightClear(std::span<const Obstacle<N>> obstacles, const Vec<N>& a, c
   return true;
 }
 
-// Unit navigation direction: `side` × Vs/|Vs| (see above), the degenerate case handled. Stores
-// it in st.direction for the next step.
+namespace detail {
 template <int N>
-Vec<N> navigationDirection(const Vec<N>& outward, const Vec<N>& to_target, NavigationState<N>& st) {
-  const Vec<N>& n = outward;  // unit outward normal
-  const Vec<N> vs = to_target - n * n.dot(to_target);
-  Vec<N> dir = Vec<N>::Zero();
-  if (vs.norm() > 1e-6 * std::max(to_target.norm(), 1e-9)) {
-    dir = st.side * vs.normalized();
-  } else if (st.has_direction) {
-    dir = st.direction - n * n.dot(st.direction);  // keep going the way we went
-    if (dir.norm() < 1e-9) dir.setZero();
+Vec3 lift(const Vec<N>& v) {
+  Vec3 out = Vec3::Zero();
+  out.template head<N>() = v;
+  return out;
+}
+}  // namespace detail
+
+// Chooses N0 at the start of an episode from V1 (outward normal) and V2 (toward the target).
+template <int N>
+Vec3 navigationAxis(const Vec<N>& outward, const Vec<N>& to_target) {
+  const Vec3 v1 = detail::lift<N>(outward), v2 = detail::lift<N>(to_target);
+  Vec3 axis = v2.cross(v1);
+  if (axis.norm() > 1e-6 * std::max(v2.norm(), 1e-12)) return axis.normalized();
+  if constexpr (N == 2) return -Vec3::UnitZ();  // V1 x (-z) turns V1 by +90 deg: counter-clockwise
+  // 3-D: the axis for which Vs = V1 x N0 is the tangent u nearest "up" (else +y): N0 = u x V1.
+  Vec3 u = Vec3::UnitZ() - v1 * v1.dot(Vec3::UnitZ());
+  if (u.norm() < 1e-6) u = Vec3::UnitY() - v1 * v1.dot(Vec3::UnitY());
+  return u.normalized().cross(v1).normalized();
+}
+
+// Unit navigation direction Vs/|Vs| = V1 × N0 / |V1 × N0| (task coordinates).
+template <int N>
+Vec<N> navigationDirection(const Vec<N>& outward, const NavigationState<N>& st) {
+  const Vec3 v1 = detail::lift<N>(outward);
+  Vec3 vs = v1.cross(st.axis);
+  if (vs.norm() < 1e-9) {
+    // V1 along N0 (the tool went round to the axis): any tangent will do; take one fixed one.
+    vs = v1.cross(Vec3::UnitX());
+    if (vs.norm() < 1e-9) vs = v1.cross(Vec3::UnitY());
   }
-  if (dir.isZero()) {
-    // A fixed, documented side: 3-D the tangent nearest +z (else +y); 2-D counter-clockwise.
-    if constexpr (N == 3) {
-      Vec<N> up = Vec<N>::UnitZ();
-      dir = up - n * n.dot(up);
-      if (dir.norm() < 1e-6) {
-        up = Vec<N>::UnitY();
-        dir = up - n * n.dot(up);
-      }
-    } else {
-      dir = Vec<N>(-n[1], n[0]);
-    }
-    dir = st.side * dir;
-  }
-  dir.normalize();
-  st.direction = dir;
-  st.has_direction = true;
-  return dir;
+  return Vec<N>(vs.template head<N>().normalized());
 }
 
 }  // namespace impnav
