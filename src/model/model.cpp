@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "impnav/core/error.hpp"
+#include "impnav/model/arm_terms.hpp"
 
 namespace impnav {
 namespace {
@@ -98,6 +99,7 @@ Model<N> buildModel(const ArmParameters<N>& p) {
     m.body_mass[k] = mt;
     m.body_com[k] = c;
   }
+  m.closed_form = hasClosedForm(m);
   return m;
 }
 

@@ -1,5 +1,6 @@
 #include "impnav/sim/integrators.hpp"
 
+#include "impnav/model/arm_terms.hpp"
 #include "impnav/model/dynamics.hpp"
 
 namespace impnav {
@@ -20,10 +21,14 @@ std::optional<Integrator> parseIntegrator(std::string_view name) {
   return std::nullopt;
 }
 
-template <int N>
-Vec<N> integrate(const Model<N>& model, PlantState<N>& s, const Vec<N>& tau, double dt,
-                 Integrator integrator) {
-  const Vec<N> qdd = forwardDynamics(model, s.q, s.qd, tau);
+namespace {
+
+// One step with the forward dynamics `fd(model, q, qd, tau)`.
+template <int N, class ForwardDynamics>
+Vec<N> step(ForwardDynamics fd, const Model<N>& model, PlantState<N>& s, const Vec<N>& tau,
+            double dt, Integrator integrator) {
+  const auto accel = [&](const Vec<N>& q, const Vec<N>& qd) { return fd(model, q, qd, tau); };
+  const Vec<N> qdd = accel(s.q, s.qd);
   switch (integrator) {
     case Integrator::euler: {
       const Vec<N> qd0 = s.qd;
@@ -41,11 +46,11 @@ Vec<N> integrate(const Model<N>& model, PlantState<N>& s, const Vec<N>& tau, dou
       const Vec<N>& a1 = qdd;
       const Vec<N> v1 = v0;
       const Vec<N> q2 = q0 + 0.5 * dt * v1, v2 = v0 + 0.5 * dt * a1;
-      const Vec<N> a2 = forwardDynamics(model, q2, v2, tau);
+      const Vec<N> a2 = accel(q2, v2);
       const Vec<N> q3 = q0 + 0.5 * dt * v2, v3 = v0 + 0.5 * dt * a2;
-      const Vec<N> a3 = forwardDynamics(model, q3, v3, tau);
+      const Vec<N> a3 = accel(q3, v3);
       const Vec<N> q4 = q0 + dt * v3, v4 = v0 + dt * a3;
-      const Vec<N> a4 = forwardDynamics(model, q4, v4, tau);
+      const Vec<N> a4 = accel(q4, v4);
       s.q = q0 + (dt / 6.0) * (v1 + 2.0 * v2 + 2.0 * v3 + v4);
       s.qd = v0 + (dt / 6.0) * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
       break;
@@ -55,7 +60,29 @@ Vec<N> integrate(const Model<N>& model, PlantState<N>& s, const Vec<N>& tau, dou
   return qdd;
 }
 
+}  // namespace
+
+template <int N>
+Vec<N> integrate(const Model<N>& model, PlantState<N>& s, const Vec<N>& tau, double dt,
+                 Integrator integrator) {
+  return step<N>([](const Model<N>& m, const Vec<N>& q, const Vec<N>& qd, const Vec<N>& t) {
+    return forwardDynamicsFast(m, q, qd, t);
+  }, model, s, tau, dt, integrator);
+}
+
+template <int N>
+Vec<N> integrateGeneric(const Model<N>& model, PlantState<N>& s, const Vec<N>& tau, double dt,
+                        Integrator integrator) {
+  return step<N>([](const Model<N>& m, const Vec<N>& q, const Vec<N>& qd, const Vec<N>& t) {
+    return forwardDynamics(m, q, qd, t);
+  }, model, s, tau, dt, integrator);
+}
+
 template Vec<2> integrate(const Model<2>&, PlantState<2>&, const Vec<2>&, double, Integrator);
 template Vec<3> integrate(const Model<3>&, PlantState<3>&, const Vec<3>&, double, Integrator);
+template Vec<2> integrateGeneric(const Model<2>&, PlantState<2>&, const Vec<2>&, double,
+                                 Integrator);
+template Vec<3> integrateGeneric(const Model<3>&, PlantState<3>&, const Vec<3>&, double,
+                                 Integrator);
 
 }  // namespace impnav

@@ -29,6 +29,11 @@ struct Model {
 
   Vec3 tool = Vec3::Zero();              // tool point in frame N-1 [m]
   Vec3 gravity = Vec3::Zero();           // base frame [m/s^2]
+
+  // The chain has the structure of a built-in arm, so computeArmTerms may use its closed forms
+  // (arm_terms.hpp). Set by buildModel; recompute with hasClosedForm(model) after editing the
+  // joints or bodies of a built Model by hand.
+  bool closed_form = false;
 };
 
 // Checks the parameters (finite, positive masses and lengths, ordered limits, ...) and builds

@@ -33,9 +33,15 @@ Vec<N> clipTorque(const ArmParameters<N>& params, const Vec<N>& tau) {
 }
 
 // Advances the state by dt with the torque τ the actuators apply (already clipped). Returns the
-// acceleration at the start of the step [rad/s^2]. Allocates nothing.
+// acceleration at the start of the step [rad/s^2]. Allocates nothing. Uses forwardDynamicsFast
+// (arm_terms.hpp: the closed forms of the built-in arms, the generic algorithms otherwise).
 template <int N>
 Vec<N> integrate(const Model<N>& model, PlantState<N>& state, const Vec<N>& tau, double dt,
                  Integrator integrator);
+
+// The same step through the generic reference forwardDynamics (dynamics.hpp), for tests.
+template <int N>
+Vec<N> integrateGeneric(const Model<N>& model, PlantState<N>& state, const Vec<N>& tau, double dt,
+                        Integrator integrator);
 
 }  // namespace impnav
