@@ -31,10 +31,20 @@ namespace impnav {
 template <int N>
 struct DampedInverse {
   Mat<N> J;              // the Jacobian (N x N) [m/rad]
-  double sigma_min = 0;  // smallest singular value of J [m/rad]
+  double sigma_min = 0;  // smallest singular value of J, or a lower bound ≥ ε when that
+                         // already shows J is regular [m/rad]
   double lambda2 = 0;    // λ² [m²/rad²]; 0 = exact inverse
 
   DampedInverse(const Mat<N>& jacobian, const SingularityParams& p) : J(jacobian) {
+    // Cheap test first: σmin ≥ |det J| / ‖J‖_F^(N−1) (the other singular values are ≤ ‖J‖_F),
+    // so far from singularities the eigenvalue solve is skipped. sigma_min then holds the bound.
+    const double fro = J.norm();
+    double bound = std::abs(J.determinant());
+    for (int i = 1; i < N; ++i) bound /= std::max(fro, 1e-300);
+    if (bound >= p.threshold) {
+      sigma_min = bound;
+      return;
+    }
     const Mat<N> JJt = J * J.transpose();
     Eigen::SelfAdjointEigenSolver<Mat<N>> eig;
     eig.computeDirect(JJt, Eigen::EigenvaluesOnly);
