@@ -23,3 +23,23 @@ add_test(NAME find_package_consumer
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
     -P ${CMAKE_CURRENT_SOURCE_DIR}/find_package_consumer.cmake)
 set_tests_properties(find_package_consumer PROPERTIES TIMEOUT 600)
+
+# The report in a real browser (tests/browser, docs/report.md): a fixture writes a report over
+# synthesized runs, then Debian's headless Chromium (driven by playwright-core from npm, installed
+# by scripts/setup.sh) checks that every picture loaded and the page logged no error.
+add_executable(impnav_report_fixture ${CMAKE_CURRENT_SOURCE_DIR}/browser/make_report.cpp)
+target_include_directories(impnav_report_fixture PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(impnav_report_fixture PRIVATE impnav fmt::fmt nlohmann_json::nlohmann_json
+  impnav_warnings impnav_build_flags)
+add_test(NAME report_browser_fixture
+  COMMAND impnav_report_fixture ${CMAKE_CURRENT_BINARY_DIR}/browser)
+set_tests_properties(report_browser_fixture PROPERTIES FIXTURES_SETUP report_browser TIMEOUT 300)
+find_program(IMPNAV_NODE NAMES node nodejs)
+if(NOT IMPNAV_NODE)
+  set(IMPNAV_NODE node)  # the test then fails saying node is missing: run scripts/setup.sh
+endif()
+add_test(NAME report_browser
+  COMMAND ${IMPNAV_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_report.mjs
+    ${CMAKE_CURRENT_BINARY_DIR}/browser/report/index.html
+    --screenshot ${CMAKE_CURRENT_BINARY_DIR}/browser/report-screenshot.png)
+set_tests_properties(report_browser PROPERTIES FIXTURES_REQUIRED report_browser TIMEOUT 300)

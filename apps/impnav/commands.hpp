@@ -14,5 +14,7 @@ inline constexpr int kExitRunFailed = 3;
 // Each add* registers a subcommand; its callback stores the exit status in `status`.
 void addInspectCommand(CLI::App& app, int& status);
 void addRunCommand(CLI::App& app, int& status);
+void addPlotCommand(CLI::App& app, int& status);     // apps/impnav/plot.cpp
+void addFiguresCommand(CLI::App& app, int& status);  // apps/impnav/figures.cpp
 
 }  // namespace impnav::cli

@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   int status = impnav::cli::kExitOk;
   impnav::cli::addInspectCommand(app, status);
   impnav::cli::addRunCommand(app, status);
+  impnav::cli::addPlotCommand(app, status);
+  impnav::cli::addFiguresCommand(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -322,7 +322,7 @@ void preamble(Script& s, const std::string& what, const std::string& formats) {
   s("set encoding utf8");
   s("set datafile separator ','");
   s("formats = {}   # which pictures to write: 'png', 'svg' or both", q(formats));
-  s("font = 'DejaVu Sans,11'");
+  s("font = 'DejaVu Sans,13'");
   s("term(f, w, h) = (f eq 'png') ? \\");
   s("  sprintf(\"set terminal pngcairo size %d,%d font '%s' noenhanced linewidth 1.3\", w, h, "
     "font) : \\");
@@ -422,7 +422,7 @@ void planePicture(Script& s, const std::vector<RunPlot>& runs, int a, int b,
   const double aspect = pb.span() / pa.span();
   const int plot_w = static_cast<int>(aspect >= 1.0 ? 620.0 / aspect : 680.0);
   const int plot_h = static_cast<int>(aspect >= 1.0 ? 620.0 : 680.0 * aspect);
-  const int key_w = 400, left = 90, top = 90, bottom = 70;
+  const int key_w = 460, left = 100, top = 100, bottom = 80;
   const int canvas_w = left + plot_w + 30 + key_w, canvas_h = top + plot_h + bottom;
 
   s.raw(pictureLoop(file_stem, canvas_w, canvas_h));
@@ -522,7 +522,7 @@ void spacePicture(Script& s, const std::vector<RunPlot>& runs, const std::string
   Range p3[3];
   for (int d = 0; d < 3; ++d) p3[d] = r3[d].padded(0.06, 0.04);
 
-  s.raw(pictureLoop(file_stem, 1000, 800));
+  s.raw(pictureLoop(file_stem, 1100, 860));
   s("  set title {}", q(title));
   s("  set xlabel 'x [m]'; set ylabel 'y [m]'; set zlabel 'z [m]' rotate parallel");
   s("  set xrange {}; set yrange {}; set zrange {}", p3[0].gp(), p3[1].gp(), p3[2].gp());
@@ -659,9 +659,9 @@ void limitLines(std::vector<std::string>& parts, const std::vector<double>& limi
   }
 }
 
-void timeMargins(Script& s) {
-  s("  set lmargin at screen 0.09; set rmargin at screen 0.76");
-  s("  set key at screen 0.79, graph 1.0 left top Left reverse spacing 1.1");
+void timeMargins(Script& s, double right) {
+  s("  set lmargin at screen 0.09; set rmargin at screen {}", right);
+  s("  set key at screen {}, graph 1.0 left top Left reverse spacing 1.1", right + 0.02);
   s("  set grid lc rgb '#e0e0e0'");
   s("  set xlabel 't [s]' offset 0,0.5");
 }
@@ -698,9 +698,9 @@ void timePicture(Script& s, const RunPlot& r, const std::string& file_stem,
   const int dims = r.scan.task_dims, n = r.scan.joints;
   const Range t = Range{r.t0(), r.t1()}.padded(0.0, 1e-3);
   const bool nav = r.scan.modes.count("navigation") > 0 && r.col("mode") > 0;
-  s.raw(pictureLoop(file_stem, 1000, 1100));
-  s("  set multiplot layout 3,1 title {} font ',12'", q(title));
-  timeMargins(s);
+  s.raw(pictureLoop(file_stem, 1100, 1200));
+  s("  set multiplot layout 3,1 title {} font ',14'", q(title));
+  timeMargins(s, 0.75);
   s("  set xrange {}", t.gp());
 
   // (a) tool position and target
@@ -814,9 +814,9 @@ void overlayTimePicture(Script& s, const std::vector<RunPlot>& runs, bool torque
   Range t;
   for (const RunPlot& r : runs) t.add(r.t0()), t.add(r.t1());
   t = t.padded(0.0, 1e-3);
-  s.raw(pictureLoop(file_stem, 1000, std::max(600, 300 * rows + 80)));
-  s("  set multiplot layout {},1 title {} font ',12'", rows, q(title));
-  timeMargins(s);
+  s.raw(pictureLoop(file_stem, 1200, std::max(700, 340 * rows + 90)));
+  s("  set multiplot layout {},1 title {} font ',14'", rows, q(title));
+  timeMargins(s, 0.66);
   s("  set xrange {}", t.gp());
   for (int k = 0; k < rows; ++k) {
     const std::string col = torques ? fmt::format("tau{}", k + 1) : std::string(kAxis[k]);
