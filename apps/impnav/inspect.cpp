@@ -50,15 +50,36 @@ nlohmann::ordered_json toJson(const Mat<N>& m) {
 }
 
 template <int N>
+std::string vectorText(const Vec<N>& v) {
+  std::string s;
+  for (int i = 0; i < N; ++i) s += fmt::format("{}{:g}", i ? "," : "", v[i]);
+  return s;
+}
+
+// Finite inputs can still overflow (e.g. |qd| ~ 1e200 squares to inf): that is bad input, not a
+// JSON object with nulls (nlohmann writes inf and NaN as null).
+template <int N, class Value>
+const Value& finiteOrThrow(const Value& value, const char* what, const Vec<N>& q, const Vec<N>& qd,
+                           const Vec<N>& tau) {
+  if (!value.allFinite())
+    throw Error(fmt::format("{} is not finite at q = {}, qd = {}, tau = {} (values too large?)",
+                            what, vectorText<N>(q), vectorText<N>(qd), vectorText<N>(tau)));
+  return value;
+}
+
+template <int N>
 nlohmann::ordered_json inspectState(const Model<N>& model, const Vec<N>& q, const Vec<N>& qd,
                             const Vec<N>& tau) {
+  const auto check = [&](const auto& value, const char* what) {
+    return toJson<N>(finiteOrThrow<N>(value, what, q, qd, tau));
+  };
   nlohmann::ordered_json out;
-  out["x"] = toJson<N>(toolPosition(model, q));
-  out["J"] = toJson<N>(toolJacobian(model, q));
-  out["Jdot_qd"] = toJson<N>(toolJdotQd(model, q, qd));
-  out["M"] = toJson<N>(massMatrix(model, q));
-  out["bias"] = toJson<N>(bias(model, q, qd));
-  out["qdd"] = toJson<N>(forwardDynamics(model, q, qd, tau));
+  out["x"] = check(toolPosition(model, q), "x");
+  out["J"] = check(toolJacobian(model, q), "J");
+  out["Jdot_qd"] = check(toolJdotQd(model, q, qd), "Jdot_qd");
+  out["M"] = check(massMatrix(model, q), "M");
+  out["bias"] = check(bias(model, q, qd), "bias");
+  out["qdd"] = check(forwardDynamics(model, q, qd, tau), "qdd");
   return out;
 }
 
@@ -101,7 +122,13 @@ int runInspect(ArmParameters<N> params, const InspectOptions& o) {
       qd[i] = list.values[N + i];
       tau[i] = list.values[2 * N + i];
     }
-    std::cout << inspectState(model, q, qd, tau).dump() << '\n';
+    nlohmann::ordered_json out;
+    try {
+      out = inspectState(model, q, qd, tau);
+    } catch (const Error& e) {
+      throw Error(fmt::format("stdin line {}: {}", line_no, e.what()));
+    }
+    std::cout << out.dump() << '\n';
   }
   return kExitOk;
 }
