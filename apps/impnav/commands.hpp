@@ -16,5 +16,6 @@ void addInspectCommand(CLI::App& app, int& status);
 void addRunCommand(CLI::App& app, int& status);
 void addPlotCommand(CLI::App& app, int& status);     // apps/impnav/plot.cpp
 void addFiguresCommand(CLI::App& app, int& status);  // apps/impnav/figures.cpp
+void addSweepCommand(CLI::App& app, int& status);
 
 }  // namespace impnav::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   impnav::cli::addRunCommand(app, status);
   impnav::cli::addPlotCommand(app, status);
   impnav::cli::addFiguresCommand(app, status);
+  impnav::cli::addSweepCommand(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,147 @@
+// Sweeps: many runs of one base scenario over a grid of values, random samples and random
+// obstacle scenes, compared across controller variants (docs/sweeps.md).
+//
+// A SPEC file holds a `base:` scenario plus `grid:`, `random:`, `scenes:` and `variants:`. Every
+// run's scenario is built by editing the YAML tree of the base and handing the text to
+// parseScenario, so each run is validated exactly like a scenario file. Everything random is
+// drawn from counter-based streams of (seed, stream, index) before anything runs, so the runs and
+// their results do not depend on the number of threads or on the order in which they finish.
+//
+// Errors in the SPEC throw impnav::Error("<file>: <key>: <reason> (line L)").
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "impnav/sim/simulate.hpp"
+
+namespace impnav {
+
+struct SweepOptions {
+  int threads = 0;                     // worker threads; 0 = std::thread::hardware_concurrency()
+  std::optional<std::uint64_t> seed;   // overrides the SPEC's `seed`
+  // When set, every run also writes <keep_runs_dir>/<run name>/{trajectory.csv, summary.json}
+  // (every step recorded, as `impnav run --no-plots` would).
+  std::optional<std::filesystem::path> keep_runs_dir;
+};
+
+// A generated obstacle scene (the `scenes:` block): tool points and obstacles, N = 2 or 3
+// coordinates each [m].
+struct SweepScene {
+  struct Ball {
+    std::vector<double> center;
+    double radius = 0.0;
+  };
+  std::vector<double> start, target;   // the scene's start and (initial) target points
+  std::vector<Ball> obstacles;
+  int attempts = 1;                    // how many draws it took to get a valid scene
+};
+
+// What one run gave.
+struct SweepOutcome {
+  int status = 0;             // 0 ran to its end, 2 invalid scenario (not run), 3 blew up
+  std::string error;          // the reason for status 2 or 3, "" otherwise
+  RunMetrics metrics;         // runs with status 0 or 3
+  bool stuck = false;         // not reached, and still over the last `stuck.window` seconds
+  int obstacles = 0;          // obstacles in the run's scenario
+  std::vector<double> start, target;  // the run's start tool point and initial target [m]
+};
+
+// Classification of an outcome (docs/sweeps.md, "Rates"). Invalid runs (status 2) are none.
+bool sweepCollided(const SweepOutcome& o);  // min_clearance < 0: the tool entered an obstacle
+bool sweepSucceeded(const SweepOutcome& o); // ran to its end, reached, never collided
+bool sweepTrapped(const SweepOutcome& o);   // trap_detected, or stuck without reaching
+bool sweepTimedOut(const SweepOutcome& o);  // ran to its end, not reached, not stuck
+
+// Rates over the valid runs (status 0 or 3); nullopt when there is none.
+struct SweepStats {
+  long runs = 0;              // all runs, invalid ones included
+  long valid = 0;             // status 0 or 3
+  long invalid = 0;           // status 2
+  long failed = 0;            // status 3 (blew up)
+  long succeeded = 0, collided = 0, trapped = 0, trap_detected = 0, stuck = 0, reached = 0,
+       timed_out = 0;
+  std::optional<double> success_rate, collision_rate, trap_rate, trap_detected_rate, stuck_rate,
+      reached_rate, timeout_rate, failure_rate;
+  std::optional<double> mean_time_to_reach;     // over the runs that reached [s]
+  std::optional<double> mean_time_to_success;   // over the successful runs [s]
+  std::optional<double> mean_min_clearance;     // over valid runs with obstacles [m]
+  long steps = 0;             // simulated steps, all runs
+  double run_seconds = 0.0;   // sum of the runs' simulate() wall times [s]
+};
+
+SweepStats computeSweepStats(std::span<const SweepOutcome> outcomes);
+
+// When a run that did not reach counts as stuck.
+struct StuckCriterion {
+  double window = 2.0;      // [s] the last `window` seconds of the run ...
+  double distance = 0.002;  // [m] ... within this distance of the final tool point
+};
+
+struct SweepResult {
+  std::vector<SweepOutcome> outcomes;      // one per run, in run order
+  std::vector<double> variant_wall_s;      // wall time of each variant's phase [s]
+  std::vector<double> variant_cpu_s;       // CPU time of the process during each phase [s]
+  double wall_s = 0.0;                     // all phases [s]
+  double cpu_s = 0.0;                      // CPU time of the process, all phases [s]
+  int threads = 1;
+};
+
+class Sweep {
+ public:
+  // Reads and checks the SPEC, generates every scene and random sample. Throws impnav::Error.
+  static Sweep load(const std::filesystem::path& spec, const SweepOptions& options = {});
+  // Same, from YAML text; `origin` names it in messages (and a relative `base:` file is looked
+  // up next to it).
+  static Sweep parse(const std::string& yaml_text, const std::string& origin,
+                     const SweepOptions& options = {});
+
+  Sweep(Sweep&&) noexcept;
+  Sweep& operator=(Sweep&&) noexcept;
+  ~Sweep();
+
+  const std::string& name() const;
+  std::uint64_t seed() const;
+  int threads() const;                          // resolved thread count
+  std::size_t runCount() const;
+  std::size_t gridPoints() const;               // 1 without `grid:`
+  std::size_t samples() const;                  // 1 without `random:`
+  const std::vector<SweepScene>& scenes() const;  // empty without `scenes:`
+  double sceneMargin() const;                   // kept between obstacle surfaces and endpoints [m]
+  double planSeconds() const;                   // wall time of load/parse (scene generation) [s]
+  const std::vector<std::string>& variants() const;
+  const StuckCriterion& stuck() const;
+
+  // The swept parameters' columns of runs.csv, and one run's values for them (as written).
+  const std::vector<std::string>& parameterColumns() const;
+  std::vector<std::string> parameterValues(std::size_t run) const;
+  std::size_t variantOf(std::size_t run) const;
+
+  // The YAML text the run's scenario is parsed from. Throws impnav::Error when the run's edits
+  // cannot be applied (e.g. an index past the end of a list).
+  std::string scenarioYaml(std::size_t run) const;
+
+  // Runs everything on threads() threads. `progress(done, total)` is called now and then from
+  // the calling thread (may be empty).
+  SweepResult run(const std::function<void(std::size_t, std::size_t)>& progress = {}) const;
+
+  std::string runsCsv(const SweepResult& result) const;
+  std::string aggregateJson(const SweepResult& result) const;
+  std::string scenesJson() const;
+  // Writes runs.csv, aggregate.json (and scenes.json with `scenes:`) into `dir`, each atomically.
+  void write(const SweepResult& result, const std::filesystem::path& dir) const;
+
+ private:
+  struct Impl;
+  explicit Sweep(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace impnav
