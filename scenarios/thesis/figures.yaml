@@ -335,6 +335,8 @@ figures:
       - {run: fig5_0_5_dt0_016, label: "dt = 16 ms"}
     overlay: true
     checks:
+      - {run: fig5_0_5_dt0_001, metric: reached, op: "==", value: true}
+      - {run: fig5_0_5_dt0_016, metric: reached, op: "==", value: true}
       - run: fig5_0_5_dt0_001
         metric: max_path_deviation
         op: "<="
