@@ -1,5 +1,6 @@
 // Whole runs of simulate() (src/sim/simulate.cpp): the cost against dt and against the simulated
-// duration, per run and per step (counter per_step, in seconds), recording every step as `impnav run` does.
+// duration, per run and per step (counter per_step, in seconds), recording every step as
+// `impnav run` does.
 //
 // The scene is scenarios/examples/04_obstacle_repulsion.yaml built in code: elbow3 around one
 // sphere with repulsion (Ko = 5000, R = 0.05 m, Bo = 10) and joint-limit dampers.

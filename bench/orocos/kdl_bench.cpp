@@ -33,8 +33,8 @@ KDL::Chain makeChain(const KdlChainSpec& s) {
     const auto& j = s.joints[i];
     const auto& r = j.rotation;
     const KDL::Rotation R(r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]);
-    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None),
-                                  KDL::Frame(R, KDL::Vector(j.origin[0], j.origin[1], j.origin[2]))));
+    const KDL::Vector origin(j.origin[0], j.origin[1], j.origin[2]);
+    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), KDL::Frame(R, origin)));
     const auto& I = j.inertia;
     const KDL::RigidBodyInertia body(j.mass, KDL::Vector(j.com[0], j.com[1], j.com[2]),
                                      KDL::RotationalInertia(I[0], I[4], I[8], I[1], I[2], I[5]));
@@ -106,17 +106,18 @@ void run(benchmark::State& state, const KdlChainSpec& spec, Part part) {
   const double err = arm.check();
   if (!(err < 1e-9)) {
     char msg[96];
-    std::snprintf(msg, sizeof(msg), "KDL differs from impnav by %.3g (relative): not the same chain",
-                  err);
+    std::snprintf(msg, sizeof(msg),
+                  "KDL differs from impnav by %.3g (relative): not the same chain", err);
     state.SkipWithError(msg);
     return;
   }
   for (auto _ : state) {
     benchmark::DoNotOptimize(arm.q.data.data());
-    if (part == Part::all || part == Part::mass) arm.dyn.JntToMass(arm.q, arm.M);
-    if (part == Part::all || part == Part::coriolis) arm.dyn.JntToCoriolis(arm.q, arm.qd, arm.coriolis);
-    if (part == Part::all || part == Part::gravity) arm.dyn.JntToGravity(arm.q, arm.gravity);
-    if (part == Part::all || part == Part::jacobian) arm.jac_solver.JntToJac(arm.q, arm.J);
+    const bool all = part == Part::all;
+    if (all || part == Part::mass) arm.dyn.JntToMass(arm.q, arm.M);
+    if (all || part == Part::coriolis) arm.dyn.JntToCoriolis(arm.q, arm.qd, arm.coriolis);
+    if (all || part == Part::gravity) arm.dyn.JntToGravity(arm.q, arm.gravity);
+    if (all || part == Part::jacobian) arm.jac_solver.JntToJac(arm.q, arm.J);
     benchmark::ClobberMemory();
   }
   char label[64];

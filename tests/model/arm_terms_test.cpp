@@ -344,7 +344,8 @@ void fastPlantMatchesGeneric(const ArmParameters<N>& defaults, std::uint64_t sal
       const Vec<N> rhs = tau - bias(m, q, qd) - frictionTorque(p, qd);
       const double scale = M.inverse().norm() * rhs.norm();
       qdd_err.update(relErr(a, b, scale), w);
-      for (Integrator integrator : {Integrator::euler, Integrator::semi_implicit, Integrator::rk4}) {
+      for (Integrator integrator :
+           {Integrator::euler, Integrator::semi_implicit, Integrator::rk4}) {
         PlantState<N> s1{q, qd, 0.0}, s2{q, qd, 0.0};
         const double dt = 1e-3;
         integrate(m, s1, tau, dt, integrator);
