@@ -246,12 +246,13 @@ Manifest parseManifest(const std::string& yaml_text, const std::string& origin) 
     m.figures.push_back(spec);
   }
   // A metric reference may name any run of the manifest (e.g. 3.1.5's torques against 3.1.1's).
-  const std::vector<std::string> all = m.allRuns();
+  std::set<std::string> all;
+  for (const FigureSpec& f : m.figures)
+    for (const FigureRun& r : f.runs) all.insert(r.run);
   for (std::size_t i = 0; i < m.figures.size(); ++i)
     for (std::size_t k = 0; k < m.figures[i].checks.size(); ++k) {
       const Check& c = m.figures[i].checks[k];
-      if (c.value.kind == CheckValue::Kind::metric &&
-          std::find(all.begin(), all.end(), c.value.run) == all.end())
+      if (c.value.kind == CheckValue::Kind::metric && !all.count(c.value.run))
         throw Error(fmt::format("{}: figures[{}] ({}): checks[{}]: value: run: '{}' is not a run "
                                 "of any figure", origin, i, m.figures[i].id, k, c.value.run));
     }

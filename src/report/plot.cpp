@@ -500,6 +500,15 @@ void planePicture(Script& s, const std::vector<RunPlot>& runs, int a, int b,
   s("");
 }
 
+// A round tic step (1, 2 or 5 × 10^k) giving about `count` tics over `span`.
+double niceStep(double span, double count) {
+  const double raw = span / std::max(count, 1.0);
+  if (!(raw > 0.0) || !std::isfinite(raw)) return 1.0;
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  const double m = raw / p;
+  return (m < 1.5 ? 1.0 : m < 3.5 ? 2.0 : m < 7.5 ? 5.0 : 10.0) * p;
+}
+
 // The 3-D view: path, its shadow on the floor, obstacles as wire spheres, sensed points, marks.
 void spacePicture(Script& s, const std::vector<RunPlot>& runs, const std::string& file_stem,
                   const std::string& title) {
@@ -522,16 +531,24 @@ void spacePicture(Script& s, const std::vector<RunPlot>& runs, const std::string
   Range p3[3];
   for (int d = 0; d < 3; ++d) p3[d] = r3[d].padded(0.06, 0.04);
 
-  s.raw(pictureLoop(file_stem, 1100, 860));
+  s.raw(pictureLoop(file_stem, 1300, 860));
   s("  set title {}", q(title));
   s("  set xlabel 'x [m]'; set ylabel 'y [m]'; set zlabel 'z [m]' rotate parallel");
   s("  set xrange {}; set yrange {}; set zrange {}", p3[0].gp(), p3[1].gp(), p3[2].gp());
-  s("  set view 62, 28, 1.25, 1.0; set view equal xyz; set xyplane at {}", num(p3[2].lo));
+  s("  set view 62, 28, 1.4, 1.0; set view equal xyz; set xyplane at {}", num(p3[2].lo));
   s("  set border 4095 lc rgb '#aaaaaa'; set tics textcolor rgb '#000000'");
   s("  set grid x y z vertical lc rgb '#e8e8e8'");
+  // About 6 tics on the longest axis and proportionally fewer on the others, so that the labels
+  // of a short axis (equal units on all three) do not run into each other.
+  const double longest = std::max({p3[0].span(), p3[1].span(), p3[2].span()});
+  for (int d = 0; d < 3; ++d)
+    s("  set {}tics {}", kAxis[d], num(niceStep(p3[d].span(), std::max(
+                                        2.0, 6.0 * p3[d].span() / longest))));
   s("  set xtics offset 0,-0.5; set ytics offset 0.5,-0.5");
-  s("  set origin -0.1, 0");
-  s("  set key at screen 0.99, screen 0.9 right top Left reverse spacing 1.2");
+  s("  set xlabel offset 0,-1; set ylabel offset 2,-1");
+  // The view takes the left 72 % of the canvas, the key the rest.
+  s("  set origin 0.0, 0.02; set size 0.68, 1");
+  s("  set key at screen 0.66, screen 0.88 left top Left reverse spacing 1.2");
   s("  set parametric; set urange [0:2*pi]; set vrange [-pi/2:pi/2]; set isosamples 19,11");
   std::vector<std::string> parts;
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
@@ -675,20 +692,23 @@ std::string navigationShade(const RunPlot& r, const Range& y, bool titled) {
                      num(y.hi), q(titled ? "navigation mode" : ""));
 }
 
-void eventMarks(Script& s, const RunPlot& r, bool label) {
+// Vertical lines at the time the target was reached and the time the run stopped; with
+// `keyed`, legend entries that say what they are (drawn once, in panel (a)).
+void eventMarks(Script& s, const RunPlot& r, bool keyed, std::vector<std::string>& parts) {
   if (!r.meta.error_reason.empty() && std::isfinite(r.meta.error_time)) {
     s("  set arrow 1 from {}, graph 0 to {}, graph 1 nohead lc rgb '#d62728' lw 1.5 dt 2 front",
       num(r.meta.error_time), num(r.meta.error_time));
-    if (label)
-      s("  set label 1 'stopped' at {}, graph 0.92 right offset -0.5,0 textcolor rgb '#d62728' "
-        "front", num(r.meta.error_time));
+    if (keyed)
+      parts.push_back(fmt::format("keyentry with lines lc rgb '#d62728' lw 1.5 dt 2 title {}",
+                                  q(fmt::format("stopped (t = {:.3g} s)", r.meta.error_time))));
   }
   if (r.meta.time_to_reach) {
-    s("  set arrow 2 from {}, graph 0 to {}, graph 1 nohead lc rgb '#2ca02c' lw 1 dt 3 back",
+    s("  set arrow 2 from {}, graph 0 to {}, graph 1 nohead lc rgb '#2ca02c' lw 1.2 dt 3 back",
       num(*r.meta.time_to_reach), num(*r.meta.time_to_reach));
-    if (label)
-      s("  set label 2 'reached' at {}, graph 0.92 left offset 0.5,0 textcolor rgb '#2ca02c' "
-        "front", num(*r.meta.time_to_reach));
+    if (keyed)
+      parts.push_back(fmt::format("keyentry with lines lc rgb '#2ca02c' lw 1.2 dt 3 title {}",
+                                  q(fmt::format("reached (t = {:.3g} s)",
+                                                *r.meta.time_to_reach))));
   }
 }
 
@@ -715,8 +735,8 @@ void timePicture(Script& s, const RunPlot& r, const std::string& file_stem,
     s("  set title '(a) tool position'");
     s("  set ylabel 'position [m]'");
     s("  set yrange {}", py.gp());
-    eventMarks(s, r, true);
-    std::vector<std::string> parts;
+    std::vector<std::string> parts, events;
+    eventMarks(s, r, true, events);
     if (nav) parts.push_back(navigationShade(r, py, true));
     for (int d = 0; d < dims; ++d)
       parts.push_back(fmt::format("{} skip 1 every {} using {}:{} with lines lw 2 lc rgb '{}' "
@@ -729,6 +749,7 @@ void timePicture(Script& s, const RunPlot& r, const std::string& file_stem,
                                   dataVar(r), everyVar(r), colVar(r, "t"),
                                   colVar(r, std::string("target_") + kAxis[d]), kColour[d],
                                   kAxis[d]));
+    parts.insert(parts.end(), events.begin(), events.end());
     s.raw("  plot \\\n");
     for (std::size_t i = 0; i < parts.size(); ++i)
       s("    {}{}", parts[i], i + 1 < parts.size() ? ", \\" : "");
@@ -755,8 +776,8 @@ void timePicture(Script& s, const RunPlot& r, const std::string& file_stem,
                           (off.empty() ? std::string() : " (limits off the scale: " + off + ")")));
     s("  set ylabel 'angle [rad]'");
     s("  set yrange {}", py.gp());
-    eventMarks(s, r, false);
     std::vector<std::string> parts;
+    eventMarks(s, r, false, parts);
     if (nav) parts.push_back(navigationShade(r, py, false));
     for (int j = 1; j <= n; ++j)
       parts.push_back(fmt::format("{} skip 1 every {} using {}:{} with lines lw 2 lc rgb '{}' "
@@ -787,8 +808,8 @@ void timePicture(Script& s, const RunPlot& r, const std::string& file_stem,
                           (off.empty() ? std::string() : " (limits off the scale: " + off + ")")));
     s("  set ylabel 'torque [N m]'");
     s("  set yrange {}", py.gp());
-    eventMarks(s, r, false);
     std::vector<std::string> parts;
+    eventMarks(s, r, false, parts);
     if (nav) parts.push_back(navigationShade(r, py, false));
     for (int j = 1; j <= n; ++j)
       parts.push_back(fmt::format("{} skip 1 every {} using {}:{} with lines lw 2 lc rgb '{}' "
