@@ -280,15 +280,36 @@ RunPlot loadRun(const fs::path& dir, const fs::path& script_dir, const std::stri
   return r;
 }
 
-// A one-line account of how the run ended, for titles.
+// `text` broken at spaces into lines of at most `width` characters, at most `lines` of them.
+std::string wrap(const std::string& text, std::size_t width, std::size_t lines) {
+  std::vector<std::string> out(1);
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    std::size_t end = text.find(' ', pos);
+    if (end == std::string::npos) end = text.size();
+    const std::string word = text.substr(pos, end - pos);
+    if (!out.back().empty() && out.back().size() + 1 + word.size() > width) {
+      if (out.size() == lines) {
+        out.back() += " ...";
+        break;
+      }
+      out.emplace_back();
+    }
+    if (!out.back().empty()) out.back() += ' ';
+    out.back() += word;
+    pos = end + 1;
+  }
+  return fmt::format("{}", fmt::join(out, "\n"));
+}
+
+// A short account of how the run ended, for titles (a long error reason is wrapped).
 std::string outcome(const RunPlot& r) {
-  std::string s;
   if (!r.meta.error_reason.empty()) {
-    s = std::isfinite(r.meta.error_time)
+    const std::string s =
+        std::isfinite(r.meta.error_time)
             ? fmt::format("STOPPED at t = {:.3g} s: {}", r.meta.error_time, r.meta.error_reason)
             : fmt::format("STOPPED: {}", r.meta.error_reason);
-    if (s.size() > 110) s = s.substr(0, 107) + "...";
-    return s;
+    return wrap(s, 64, 3);
   }
   if (r.meta.reached.has_value()) {
     if (*r.meta.reached && r.meta.time_to_reach)
@@ -716,11 +737,13 @@ void eventMarks(Script& s, const RunPlot& r, bool keyed, std::vector<std::string
 void timePicture(Script& s, const RunPlot& r, const std::string& file_stem,
                  const std::string& title) {
   const int dims = r.scan.task_dims, n = r.scan.joints;
-  const Range t = Range{r.t0(), r.t1()}.padded(0.0, 1e-3);
+  Range t{r.t0(), r.t1()};
+  t.add(r.meta.error_time);  // the stop line lies after the last row written
+  t = t.padded(0.0, 1e-3);
   const bool nav = r.scan.modes.count("navigation") > 0 && r.col("mode") > 0;
-  s.raw(pictureLoop(file_stem, 1100, 1200));
+  s.raw(pictureLoop(file_stem, 1200, 1200));
   s("  set multiplot layout 3,1 title {} font ',14'", q(title));
-  timeMargins(s, 0.75);
+  timeMargins(s, 0.72);
   s("  set xrange {}", t.gp());
 
   // (a) tool position and target

@@ -154,12 +154,13 @@ std::string measured(const RunInfo& r) {
 // The measured outcome of one run, as a grid of labelled values.
 void runTable(std::string& h, const RunInfo& r) {
   const json& s = r.summary;
-  auto cell = [&](const std::string& k, const std::string& v) {
-    h += fmt::format("<div><span>{}</span><b>{}</b></div>\n", esc(k), esc(v));
+  auto cell = [&](const std::string& k, const std::string& v, bool wide = false) {
+    h += fmt::format("<div{}><span>{}</span><b>{}</b></div>\n", wide ? " class=\"wide\"" : "",
+                     esc(k), esc(v));
   };
   auto yesNo = [](std::optional<bool> b) { return b ? (*b ? "yes" : "no") : "—"; };
   h += "<div class=\"kv\">\n";
-  cell("status", r.error.empty() ? "ran to its end" : "STOPPED " + r.error);
+  cell("status", r.error.empty() ? "ran to its end" : "STOPPED " + r.error, !r.error.empty());
   cell("reached", yesNo(flag(s, "reached")));
   cell("time to reach", seconds(num(s, "time_to_reach")));
   cell("final error", mm(num(s, "final_error")));
@@ -226,6 +227,7 @@ table.summary { width: 100%; }
   margin: 8px 0 12px; }
 .kv > div { background: var(--soft); border-radius: 6px; padding: 4px 8px; }
 .kv span { display: block; font-size: 0.78em; color: #57606a; }
+.kv > div.wide { grid-column: 1 / -1; color: var(--bad); }
 .badge { display: inline-block; padding: 1px 8px; border-radius: 10px; font-weight: 700;
   font-size: 0.85em; color: #fff; white-space: nowrap; }
 .pass { background: var(--ok); } .fail { background: var(--bad); }
