@@ -6,8 +6,8 @@ description: >-
   are (X, Y, Z)p = (0.5, 0.3, 0.35) and (X, Y, Z)H = (0.3, 0.2, 0.25); we start at P and aim at H.
   P is 0.6046 m from the shoulder, 4.6 mm beyond the reach of the arm of shared/spec/robots.md (L2
   + L3 = 0.6 m), so our start is P pulled 1 cm toward the shoulder, (0.492, 0.295, 0.347). The arm
-  falls into its stretched singularity within 0.2 s and the run stops there (status 3, see
-  docs/thesis-results.md).
+  falls through its stretched singularity (the damped inverse keeps the torques bounded) and hangs
+  far below the target.
 robot:
   model: elbow3
   payload: 0.0                  # W

@@ -23,7 +23,7 @@ bool updateNavigation(const NavigationParams& np, const RepulsionParams& rp,
                       std::span<const Obstacle<N>> obstacles, const SensedPoint<N>& sensed,
                       const Vec<N>& x, const Vec<N>& xdot, const Vec<N>& xd, double dt,
                       NavigationState<N>& nav) {
-  if (!np.enabled || !sensed.valid) {
+  if (!sensed.valid) {
     nav.mode = ControlMode::impedance;
     nav.slow_time = 0.0;
     return false;
@@ -35,9 +35,12 @@ bool updateNavigation(const NavigationParams& np, const RepulsionParams& rp,
     const bool near = sensed.distance < range;
     nav.slow_time = (slow && near && blocked) ? nav.slow_time + dt : 0.0;
     if (nav.slow_time >= np.trap_time) {
-      nav.mode = ControlMode::navigation;
-      nav.slow_time = 0.0;
+      // Without navigation the trap is only detected and reported (Figs. 4.3.1–4.3.2).
+      nav.slow_time = -1e300;  // report each trap once while it lasts
       nav.trap_detected = true;
+      if (!np.enabled) return true;
+      nav.slow_time = 0.0;
+      nav.mode = ControlMode::navigation;
       nav.axis = navigationAxis<N>(sensed.normal, xd - x);
       ++nav.episodes;
       return true;

@@ -26,9 +26,9 @@ namespace {
 // One step with the forward dynamics `fd(model, q, qd, tau)`.
 template <int N, class ForwardDynamics>
 Vec<N> step(ForwardDynamics fd, const Model<N>& model, PlantState<N>& s, const Vec<N>& tau,
-            double dt, Integrator integrator) {
+            double dt, Integrator integrator, const Vec<N>* known_qdd = nullptr) {
   const auto accel = [&](const Vec<N>& q, const Vec<N>& qd) { return fd(model, q, qd, tau); };
-  const Vec<N> qdd = accel(s.q, s.qd);
+  const Vec<N> qdd = known_qdd ? *known_qdd : accel(s.q, s.qd);
   switch (integrator) {
     case Integrator::euler: {
       const Vec<N> qd0 = s.qd;
@@ -71,6 +71,14 @@ Vec<N> integrate(const Model<N>& model, PlantState<N>& s, const Vec<N>& tau, dou
 }
 
 template <int N>
+Vec<N> integrateFrom(const Model<N>& model, PlantState<N>& s, const Vec<N>& tau, const Vec<N>& qdd0,
+                     double dt, Integrator integrator) {
+  return step<N>([](const Model<N>& m, const Vec<N>& q, const Vec<N>& qd, const Vec<N>& t) {
+    return forwardDynamicsFast(m, q, qd, t);
+  }, model, s, tau, dt, integrator, &qdd0);
+}
+
+template <int N>
 Vec<N> integrateGeneric(const Model<N>& model, PlantState<N>& s, const Vec<N>& tau, double dt,
                         Integrator integrator) {
   return step<N>([](const Model<N>& m, const Vec<N>& q, const Vec<N>& qd, const Vec<N>& t) {
@@ -80,6 +88,10 @@ Vec<N> integrateGeneric(const Model<N>& model, PlantState<N>& s, const Vec<N>& t
 
 template Vec<2> integrate(const Model<2>&, PlantState<2>&, const Vec<2>&, double, Integrator);
 template Vec<3> integrate(const Model<3>&, PlantState<3>&, const Vec<3>&, double, Integrator);
+template Vec<2> integrateFrom(const Model<2>&, PlantState<2>&, const Vec<2>&, const Vec<2>&, double,
+                              Integrator);
+template Vec<3> integrateFrom(const Model<3>&, PlantState<3>&, const Vec<3>&, const Vec<3>&, double,
+                              Integrator);
 template Vec<2> integrateGeneric(const Model<2>&, PlantState<2>&, const Vec<2>&, double,
                                  Integrator);
 template Vec<3> integrateGeneric(const Model<3>&, PlantState<3>&, const Vec<3>&, double,

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "impnav/control/controller.hpp"
+#include "impnav/model/dynamics.hpp"
 #include "impnav/sim/integrators.hpp"
 
 namespace impnav {
@@ -139,7 +140,11 @@ SimResult<N> simulate(const Scenario<N>& sc, const std::function<void(double)>& 
     }
     if (k == n_steps) break;
 
-    integrate(plant, state, tau, sc.dt, sc.integrator);
+    // The controller's model is the plant's, so its arm terms at this state give the plant's
+    // acceleration without another dynamics evaluation.
+    const Vec<N> qdd0 = terms.M.llt().solve(tau - terms.coriolis - terms.gravity -
+                                            frictionTorque(plant.params, state.qd));
+    integrateFrom(plant, state, tau, qdd0, sc.dt, sc.integrator);
     m.steps = k + 1;
     if (auto fault = stateFault(state)) {
       m.status = 3;

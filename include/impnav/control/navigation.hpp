@@ -18,7 +18,8 @@
 // a fixed sense the tangents of the two circles alternate and carry the tool along the seam and
 // around. In the plane N0 = ±z, which is exactly the CNS choice of P ⟂ Rom and its sign.
 //
-// Where N0 vanishes (the target straight behind the obstacle, V2 ∥ V1) a side is chosen: in 3-D
+// Where N0 vanishes (the target straight behind the obstacle: V2 within ~3° of −V1) a side is
+// chosen: in 3-D
 // the axis that makes the tool go over the top (tangent nearest +z, else +y), in 2-D the counter-
 // clockwise sense. If the tool stalls while navigating (a joint limit, a corner), the sense is
 // reversed, "to seek a feasible path on the other side of the obstacle" (thesis 4.5). So the
@@ -74,7 +75,9 @@ template <int N>
 Vec3 navigationAxis(const Vec<N>& outward, const Vec<N>& to_target) {
   const Vec3 v1 = detail::lift<N>(outward), v2 = detail::lift<N>(to_target);
   Vec3 axis = v2.cross(v1);
-  if (axis.norm() > 1e-6 * std::max(v2.norm(), 1e-12)) return axis.normalized();
+  // "Straight behind": within ~3 deg (sin < 0.05) the side V2 x V1 points to is numerical drift,
+  // not geometry, so the documented rule below decides instead.
+  if (axis.norm() > 0.05 * v1.norm() * v2.norm()) return axis.normalized();
   if constexpr (N == 2) return -Vec3::UnitZ();  // V1 x (-z) turns V1 by +90 deg: counter-clockwise
   // 3-D: the axis for which Vs = V1 x N0 is the tangent u nearest "up" (else +y): N0 = u x V1.
   Vec3 u = Vec3::UnitZ() - v1 * v1.dot(Vec3::UnitZ());

@@ -40,9 +40,9 @@ struct NavigationParams {
 // Damped least squares J# = Jᵀ (J Jᵀ + λ² I)⁻¹ with λ² = λmax² (1 − (σmin/ε)²) below ε, so the
 // inverse is exact away from singularities and ‖J#‖ ≤ max(1/ε, 1/(2 λmax)) everywhere.
 struct SingularityParams {
-  double threshold = 0.005;    // ε, smallest singular value of J where damping starts [m/rad]
-                               // (elbow3: |q3| < ~2 deg, or the tool within ~5 mm of the base axis)
-  double max_damping = 0.005;  // λmax, the damping at σmin = 0 [m/rad]
+  double threshold = 0.02;     // ε, smallest singular value of J where damping starts [m/rad]
+                               // (elbow3: |q3| below ~7 deg, or the tool within ~2 cm of the base axis)
+  double max_damping = 0.02;   // λmax, the damping at σmin = 0 [m/rad]
   bool escape = true;          // inside the damped region, also push the joints out of the
                                // singularity toward the IK branch (det J > 0); see singularity.hpp
 };

@@ -39,6 +39,13 @@ template <int N>
 Vec<N> integrate(const Model<N>& model, PlantState<N>& state, const Vec<N>& tau, double dt,
                  Integrator integrator);
 
+// The same step when the caller already has the acceleration at the start of the step (the
+// closed loop computes the arm terms at this state for the controller anyway): one dynamics
+// evaluation less for euler and semi_implicit.
+template <int N>
+Vec<N> integrateFrom(const Model<N>& model, PlantState<N>& state, const Vec<N>& tau,
+                     const Vec<N>& qdd0, double dt, Integrator integrator);
+
 // The same step through the generic reference forwardDynamics (dynamics.hpp), for tests.
 template <int N>
 Vec<N> integrateGeneric(const Model<N>& model, PlantState<N>& state, const Vec<N>& tau, double dt,
