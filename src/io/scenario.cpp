@@ -207,7 +207,8 @@ class Map {
         r_.fail(key.Mark(), self_.path,
                 fmt::format("a key must be a plain name, got {}", describe(key)));
       const std::string name = key.Scalar();
-      const std::string path = childPath(self_.path, name);
+      // Allowed keys are plain names, so excerpt() only changes keys that are reported unknown.
+      const std::string path = childPath(self_.path, excerpt(name));
       // Unknown first: then at most one entry per allowed key is kept, and the duplicate scan
       // stays short whatever the file holds.
       if (std::find(allowed_.begin(), allowed_.end(), name) == allowed_.end())
@@ -417,8 +418,10 @@ ArmParameters<N> parseRobot(const Reader& r, const Map& robot, const std::string
 
   if (auto v = robot.get("friction")) {
     const Map friction(r, *v, {"viscous", "coulomb"});
-    if (auto x = friction.get("viscous")) p.viscous = perJoint<N>(r, *x, model, Domain::nonnegative);
-    if (auto x = friction.get("coulomb")) p.coulomb = perJoint<N>(r, *x, model, Domain::nonnegative);
+    if (auto x = friction.get("viscous"))
+      p.viscous = perJoint<N>(r, *x, model, Domain::nonnegative);
+    if (auto x = friction.get("coulomb"))
+      p.coulomb = perJoint<N>(r, *x, model, Domain::nonnegative);
   }
 
   if (auto v = robot.get("joint_limits")) {
@@ -534,8 +537,9 @@ std::pair<Value, std::optional<Value>> parseTarget(const Reader& r, const Value&
     t.motion = TargetMotion::line;
     forbid("radius", "circle");
     forbid("omega", "circle");
-    t.velocity = vector<N>(r, motion.require("velocity", fmt::format("a list of {} numbers (m/s)", N)),
-                           robot, "numbers (m/s)");
+    const Value velocity =
+        motion.require("velocity", fmt::format("a list of {} numbers (m/s)", N));
+    t.velocity = vector<N>(r, velocity, robot, "numbers (m/s)");
   } else {
     t.motion = TargetMotion::circle;
     forbid("velocity", "line");
@@ -772,10 +776,10 @@ Scenario<N> buildScenario(const Reader& r, const Map& top, const Map& robot,
   return s;
 }
 
-// Counts the documents of a YAML stream without building them (at most three), and where each
-// starts. yaml-cpp 0.7's LoadAll never ends on a stray ',' at the top level (jbeder/yaml-cpp
-// #1040, fixed upstream in 0.9 by PR #1319): it keeps "finding" empty documents at the same
-// place, allocating until memory runs out. Counting with a bound and comparing the start
+// Counts the documents of a YAML stream without building them, and where each starts.
+// yaml-cpp 0.7's LoadAll never ends on a stray ',' at the top level (jbeder/yaml-cpp#1040, fixed
+// upstream by PR #1319): the parser keeps "finding" empty documents at the same place and
+// LoadAll allocates until memory runs out. Counting with a bound and watching the start
 // positions catches that.
 class DocumentCounter : public YAML::EventHandler {
  public:
@@ -799,20 +803,28 @@ YAML::Node loadOneDocument(const Reader& r, const std::string& yaml_text) {
     std::istringstream stream(yaml_text);
     YAML::Parser parser(stream);
     DocumentCounter counter;
-    while (counter.starts.size() < 3 && parser.HandleNextDocument(counter)) {
+    constexpr std::size_t kMaxDocuments = 100;
+    bool stuck = false;
+    while (counter.starts.size() < kMaxDocuments && parser.HandleNextDocument(counter)) {
+      const std::size_t n = counter.starts.size();
+      if (n >= 2 && counter.starts[n - 1].pos == counter.starts[n - 2].pos) {
+        stuck = true;
+        break;
+      }
     }
     if (counter.starts.size() >= 2) {
       const YAML::Mark second = counter.starts[1];
-      const auto at = static_cast<std::size_t>(std::max(second.pos, 0));
-      const bool stuck = (counter.starts.size() == 3 && counter.starts[2].pos == second.pos) ||
-                         (at < yaml_text.size() && yaml_text[at] == ',');
-      if (stuck)
-        r.fail(second, "",
+      const YAML::Mark bad = stuck ? counter.starts.back() : second;
+      const auto at = static_cast<std::size_t>(std::max(bad.pos, 0));
+      if (stuck || (at < yaml_text.size() && yaml_text[at] == ','))
+        r.fail(bad, "",
                fmt::format("malformed YAML: unexpected '{}'",
                            at < yaml_text.size() ? excerpt(yaml_text.substr(at, 1)) : ""),
                true);
-      r.fail(second, "", "the file holds more than one YAML document (separated by ---); a "
-                         "scenario is one");
+      const std::size_t n = counter.starts.size();
+      r.fail(second, "",
+             fmt::format("the file holds {}{} YAML documents (separated by ---); a scenario is one",
+                         n >= kMaxDocuments ? "at least " : "", n));
     }
     YAML::Node root = YAML::Load(yaml_text);
     if (counter.starts.empty() || root.IsNull())
