@@ -588,10 +588,10 @@ void spacePicture(Script& s, const std::vector<RunPlot>& runs, const std::string
                                 "title {}",
                                 d, e, colVar(r, "x"), colVar(r, "y"), colVar(r, "z"), colour,
                                 q(overlay ? r.label : "tool path")));
-    parts.push_back(fmt::format("{} skip 1 every {} using {}:{}:({}) with lines lw 1 "
+    parts.push_back(fmt::format("{} skip 1 every {} using {}:{}:({}) with lines lw 1 {}"
                                 "lc rgb '{}' title {}",
                                 d, e, colVar(r, "x"), colVar(r, "y"), num(p3[2].lo),
-                                overlay ? colour : "#a6c8e6",
+                                overlay ? "dt 3 " : "", overlay ? colour : "#a6c8e6",
                                 q(overlay ? "" : "projection on the floor")));
     if (r.targetMoves())
       parts.push_back(fmt::format("{} skip 1 every {} using {}:{}:{} with lines dt 2 lw 1.5 "
@@ -620,6 +620,13 @@ void spacePicture(Script& s, const std::vector<RunPlot>& runs, const std::string
                                 "lc rgb '{}' title {}",
                                 r.var, overlay ? colour : "#000000",
                                 q(overlay ? "" : fmt::format("end (t = {:.3g} s)", r.t1()))));
+  }
+  if (overlay) {
+    parts.push_back("keyentry with lines lw 1 dt 3 lc rgb '#555555' title 'projections on the "
+                    "floor'");
+    parts.push_back("keyentry with points pt 7 ps 1.4 lc rgb '#555555' title 'start'");
+    parts.push_back("keyentry with points pt 3 ps 2 lw 2 lc rgb '#555555' title 'target'");
+    parts.push_back("keyentry with points pt 6 ps 1.4 lw 1.5 lc rgb '#555555' title 'end'");
   }
   s.raw("  splot \\\n");
   for (std::size_t i = 0; i < parts.size(); ++i)
