@@ -58,7 +58,8 @@ int sweepCommand(const SweepCommandOptions& o) {
                result.wall_s > 0 ? static_cast<double>(all.valid) / result.wall_s : 0.0, o.out);
     fmt::print(stderr, "  {:<20} {:>6} {:>7} {:>7} {:>7} {:>8} {:>8}\n", "variant", "runs",
                "success", "collide", "trap", "t_reach", "wall s");
-    const std::size_t per = result.outcomes.size() / std::max<std::size_t>(sweep.variants().size(), 1);
+    const std::size_t per =
+        result.outcomes.size() / std::max<std::size_t>(sweep.variants().size(), 1);
     for (std::size_t v = 0; v < sweep.variants().size(); ++v) {
       const SweepStats s = computeSweepStats(
           std::span<const SweepOutcome>(result.outcomes.data() + v * per, per));

@@ -547,7 +547,8 @@ class SpecReader {
       const std::string kp = path.empty() ? k : path + "." + k;
       if (std::find(allowed.begin(), allowed.end(), k) == allowed.end())
         fail(it->first, kp, fmt::format("unknown key; expected one of: {}", list));
-      if (std::find(seen.begin(), seen.end(), k) != seen.end()) fail(it->first, kp, "duplicate key");
+      if (std::find(seen.begin(), seen.end(), k) != seen.end())
+        fail(it->first, kp, "duplicate key");
       seen.push_back(k);
     }
   }
@@ -724,8 +725,8 @@ void parallelFor(std::size_t begin, std::size_t end, int threads, MakeContext ma
     }
   };
   const std::size_t n = end > begin ? end - begin : 0;
-  const int helpers = static_cast<int>(std::min<std::size_t>(
-                          static_cast<std::size_t>(std::max(threads, 1)), std::max<std::size_t>(n, 1))) - 1;
+  const std::size_t wanted = static_cast<std::size_t>(std::max(threads, 1));
+  const int helpers = static_cast<int>(std::min(wanted, std::max<std::size_t>(n, 1))) - 1;
   std::vector<std::thread> pool;
   pool.reserve(static_cast<std::size_t>(helpers));
   for (int t = 0; t < helpers; ++t) pool.emplace_back(work, false);
@@ -911,7 +912,8 @@ std::optional<std::pair<SweepScene, std::vector<Edit>>> drawScene(
     } else {
       const ArmParameters<N>& a = c.model.params;
       double reach = 0.0;
-      for (int i = (N == 3 ? 1 : 0); i < N; ++i) reach += a.links[static_cast<std::size_t>(i)].length;
+      for (int i = (N == 3 ? 1 : 0); i < N; ++i)
+        reach += a.links[static_cast<std::size_t>(i)].length;
       lo = Vec<N>::Constant(-reach);
       hi = Vec<N>::Constant(reach);
       if constexpr (N == 3) {
@@ -1221,17 +1223,20 @@ Sweep Sweep::parse(const std::string& yaml_text, const std::string& origin,
       p.seed = *options.seed;
     } else if (const YAML::Node n = top["seed"]) {
       const std::string s = n.IsScalar() ? n.Scalar() : "";
-      const bool digits = !s.empty() && s.size() <= 20 && n.Tag() == "?" &&
-                          std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+      const bool digits =
+          !s.empty() && s.size() <= 20 && n.Tag() == "?" &&
+          std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
       errno = 0;
       const unsigned long long v = digits ? std::strtoull(s.c_str(), nullptr, 10) : 0;
       if (!digits || errno == ERANGE)
-        r.fail(n, "seed", fmt::format("must be an integer from 0 to 2^64 - 1, got {}", describe(n)));
+        r.fail(n, "seed",
+               fmt::format("must be an integer from 0 to 2^64 - 1, got {}", describe(n)));
       p.seed = v;
     }
     int threads = options.threads;
     if (threads <= 0)
-      if (const YAML::Node n = top["threads"]) threads = static_cast<int>(r.integer(n, "threads", 1, 1024));
+      if (const YAML::Node n = top["threads"])
+        threads = static_cast<int>(r.integer(n, "threads", 1, 1024));
     if (threads <= 0) threads = static_cast<int>(std::thread::hardware_concurrency());
     p.threads = std::max(threads, 1);
     p.keep_runs_dir = options.keep_runs_dir;
@@ -1251,8 +1256,10 @@ Sweep Sweep::parse(const std::string& yaml_text, const std::string& origin,
       std::filesystem::path file = base_entry.Scalar();
       if (file.is_relative()) file = std::filesystem::path(origin).parent_path() / file;
       std::ifstream in(file, std::ios::binary);
-      if (!in) r.fail(base_entry, "base", fmt::format("cannot read the scenario file {}", file.string()));
-      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      if (!in)
+        r.fail(base_entry, "base", fmt::format("cannot read the scenario file {}", file.string()));
+      const std::string text((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
       try {
         base = YAML::Load(text);
       } catch (const YAML::ParserException& e) {
@@ -1261,8 +1268,9 @@ Sweep Sweep::parse(const std::string& yaml_text, const std::string& origin,
     } else if (base_entry.IsMap()) {
       base = YAML::Clone(base_entry);
     } else {
-      r.fail(base_entry, "base", fmt::format("expected a scenario (a mapping) or a file path, got {}",
-                                             describe(base_entry)));
+      r.fail(base_entry, "base",
+             fmt::format("expected a scenario (a mapping) or a file path, got {}",
+                         describe(base_entry)));
     }
     if (!base.IsMap()) r.fail(base_entry, "base", "the scenario is not a mapping");
     base["name"] = "base";
@@ -1280,16 +1288,18 @@ Sweep Sweep::parse(const std::string& yaml_text, const std::string& origin,
       for (std::size_t i = 0; i < vs.size(); ++i) {
         const YAML::Node v = vs[i];
         const std::string path = fmt::format("variants[{}]", i);
-        if (!v.IsMap()) r.fail(v, path, fmt::format("expected a mapping with name and overlay keys, "
-                                                    "got {}", describe(v)));
+        if (!v.IsMap())
+          r.fail(v, path, fmt::format("expected a mapping with name and overlay keys, got {}",
+                                      describe(v)));
         const YAML::Node nm = v["name"];
         if (!nm || !nm.IsScalar()) r.fail(v, path + ".name", "missing; every variant needs a name");
         const std::string name = nm.Scalar();
         static const std::regex safe(R"([A-Za-z0-9_.+-]{1,64})");
         if (!std::regex_match(name, safe) || name == "." || name == "..")
-          r.fail(nm, path + ".name", fmt::format("\"{}\" must be 1 to 64 letters, digits or _ . + -",
-                                                 excerpt(name)));
-        if (std::find(p.variant_names.begin(), p.variant_names.end(), name) != p.variant_names.end())
+          r.fail(nm, path + ".name",
+                 fmt::format("\"{}\" must be 1 to 64 letters, digits or _ . + -", excerpt(name)));
+        const auto& names = p.variant_names;
+        if (std::find(names.begin(), names.end(), name) != names.end())
           r.fail(nm, path + ".name", fmt::format("another variant is also named '{}'", name));
         YAML::Node overlay(YAML::NodeType::Map);
         for (auto it = v.begin(); it != v.end(); ++it) {
@@ -1307,8 +1317,9 @@ Sweep Sweep::parse(const std::string& yaml_text, const std::string& origin,
         } catch (const Error& e) {
           r.fail(v, path, e.what());
         }
-        const AnyScenario vsc =
-            checkedScenario(r, dumpYaml(trial), fmt::format("{} ({})", path, name), v, YAML::Node());
+        const AnyScenario vsc = checkedScenario(r, dumpYaml(trial),
+                                                fmt::format("{} ({})", path, name), v,
+                                                YAML::Node());
         if ((std::holds_alternative<Scenario<3>>(vsc) ? 3 : 2) != p.dof)
           r.fail(v, path, "a sweep runs one arm; a variant cannot change robot.model");
         p.variant_names.push_back(name);
@@ -1344,7 +1355,8 @@ Sweep Sweep::parse(const std::string& yaml_text, const std::string& origin,
           r.fail(n, "scenes.along", "fractions of the start-target segment, within [0, 1]");
       }
       if (const YAML::Node n = s["margin"]) sp.margin = r.nonnegative(n, "scenes.margin");
-      if (const YAML::Node n = s["attempts"]) sp.attempts = r.integer(n, "scenes.attempts", 1, 1000000);
+      if (const YAML::Node n = s["attempts"])
+        sp.attempts = r.integer(n, "scenes.attempts", 1, 1000000);
       if (const YAML::Node e = s["endpoints"]) {
         r.keys(e, "scenes.endpoints", {"region", "distance", "joint_margin", "min_singular_value"});
         sp.endpoints = true;
@@ -1356,10 +1368,11 @@ Sweep Sweep::parse(const std::string& yaml_text, const std::string& origin,
           sp.region_max = r.numbers(g["max"], "scenes.endpoints.region.max");
           for (const auto* v : {&sp.region_min, &sp.region_max})
             if (v->size() != static_cast<std::size_t>(p.dof))
-              r.fail(g, "scenes.endpoints.region", fmt::format("min and max need {} coordinates each",
-                                                               p.dof));
+              r.fail(g, "scenes.endpoints.region",
+                     fmt::format("min and max need {} coordinates each", p.dof));
           for (int i = 0; i < p.dof; ++i)
-            if (sp.region_min[static_cast<std::size_t>(i)] > sp.region_max[static_cast<std::size_t>(i)])
+            if (sp.region_min[static_cast<std::size_t>(i)] >
+                sp.region_max[static_cast<std::size_t>(i)])
               r.fail(g, "scenes.endpoints.region", "min must be <= max in every coordinate");
         }
         if (const YAML::Node n = e["distance"])
@@ -1535,7 +1548,8 @@ Sweep Sweep::parse(const std::string& yaml_text, const std::string& origin,
     for (std::size_t k = 0; k < random.size(); ++k) {
       std::vector<YAML::Node> values;
       if (random[k].kind == RandomKey::Kind::choice)
-        for (std::size_t i = 0; i < random[k].choices.size(); ++i) values.push_back(random[k].choices[i]);
+        for (std::size_t i = 0; i < random[k].choices.size(); ++i)
+          values.push_back(random[k].choices[i]);
       else
         for (const auto& d : drawn) values.push_back(d[k]);
       random_columns.push_back(columnsFor(random[k].key, values));
@@ -1551,7 +1565,8 @@ Sweep Sweep::parse(const std::string& yaml_text, const std::string& origin,
         if (random[k].kind != RandomKey::Kind::choice) {  // numbers: no YAML parse per run
           e.shape = random[k].vector ? Edit::Shape::list : Edit::Shape::scalar;
           if (random[k].vector)
-            for (std::size_t c = 0; c < v.size(); ++c) e.numbers.push_back(*parseFiniteDouble(v[c].Scalar()));
+            for (std::size_t c = 0; c < v.size(); ++c)
+              e.numbers.push_back(*parseFiniteDouble(v[c].Scalar()));
           else
             e.numbers.push_back(*parseFiniteDouble(v.Scalar()));
         }
@@ -1618,7 +1633,8 @@ Sweep Sweep::parse(const std::string& yaml_text, const std::string& origin,
       p.grid_edits.push_back(std::move(edits));
       p.grid_cells.push_back(std::move(cells));
     }
-    for (const Columns& c : grid_columns) p.columns.insert(p.columns.end(), c.names.begin(), c.names.end());
+    for (const Columns& c : grid_columns)
+      p.columns.insert(p.columns.end(), c.names.begin(), c.names.end());
     for (const Columns& c : random_columns)
       p.columns.insert(p.columns.end(), c.names.begin(), c.names.end());
   } catch (const YAML::Exception& e) {
@@ -1781,20 +1797,22 @@ std::string Sweep::aggregateJson(const SweepResult& result) const {
   j["cpu_time_s"] = result.cpu_s;
   const auto simulated = static_cast<double>(all.valid);
   j["episodes_per_second"] = result.wall_s > 0.0 ? simulated / result.wall_s : 0.0;
-  j["steps_per_second"] = result.wall_s > 0.0 ? static_cast<double>(all.steps) / result.wall_s : 0.0;
+  j["steps_per_second"] =
+      result.wall_s > 0.0 ? static_cast<double>(all.steps) / result.wall_s : 0.0;
   j["cpu_us_per_step"] =
       all.steps > 0 ? 1e6 * result.cpu_s / static_cast<double>(all.steps) : 0.0;
   j["grid_points"] = p.G();
   j["samples"] = p.R();
   j["scenes"] = p.scenes.size();
   j["variant_count"] = p.V();
-  j["scene_margin"] = p.has_scenes ? nlohmann::ordered_json(p.margin) : nlohmann::ordered_json(nullptr);
+  j["scene_margin"] =
+      p.has_scenes ? nlohmann::ordered_json(p.margin) : nlohmann::ordered_json(nullptr);
   j["stuck"] = {{"window", p.stuck.window}, {"distance", p.stuck.distance}};
   j["definitions"] = {
       {"success", "ran to its end, reached the target (within tolerance to the end) and "
                   "min_clearance >= 0"},
       {"collided", "min_clearance < 0: the tool point entered an obstacle"},
-      {"trap", "trap_detected (the navigation scheme's detector fired), or stuck: not reached "
+      {"trap", "trap_detected (the controller's trap detector fired), or stuck: not reached "
                "and the tool within stuck.distance of its final point over the last "
                "stuck.window seconds"},
       {"timeout", "ran to its end, not reached, not stuck (still moving)"},
@@ -1843,7 +1861,8 @@ std::string Sweep::scenesJson() const {
 void Sweep::write(const SweepResult& result, const std::filesystem::path& dir) const {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) throw Error(fmt::format("{}: cannot create the output folder: {}", dir.string(), ec.message()));
+  if (ec)
+    throw Error(fmt::format("{}: cannot create the output folder: {}", dir.string(), ec.message()));
   writeFileAtomically(dir / "runs.csv", runsCsv(result));
   if (impl_->has_scenes) writeFileAtomically(dir / "scenes.json", scenesJson());
   writeFileAtomically(dir / "aggregate.json", aggregateJson(result));

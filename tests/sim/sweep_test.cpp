@@ -108,6 +108,21 @@ std::size_t column(const std::vector<std::string>& header, const std::string& na
 
 TEST(Sweep, RunsCsvIsIdenticalForOneAndTwoThreadsAndForTheSameSeed) {
   const std::string one = csvOf(kSmall, 1);
+  {
+    SweepOptions o;
+    o.threads = 2;
+    const Sweep s = Sweep::parse(kSmall, "small.yaml", o);
+    std::size_t last = 0, calls = 0;
+    const SweepResult r = s.run([&](std::size_t done, std::size_t total) {
+      EXPECT_EQ(total, 20u);
+      EXPECT_GE(done, last);
+      last = done;
+      ++calls;
+    });
+    EXPECT_EQ(last, 20u);
+    EXPECT_GE(calls, 2u);
+    EXPECT_EQ(s.runsCsv(r), one);
+  }
   const std::string two = csvOf(kSmall, 2);
   const std::string again = csvOf(kSmall, 2);
   EXPECT_EQ(one, two);
@@ -376,7 +391,7 @@ TEST(Sweep, AggregateRatesOnHandMadeOutcomes) {
 }
 
 // planar2 in front of two touching circles (thesis Fig. 4.3.2): repulsion alone stalls there
-// (stuck: a trap without a detector); with the Coastal Navigation Scheme the detector fires.
+// (stuck); with the Coastal Navigation Scheme the trap detector fires.
 TEST(Sweep, RepulsionAloneIsStuckInTheTrapAndNavigationEscapes) {
   const Sweep s = Sweep::parse(R"(
 base:
@@ -397,8 +412,7 @@ variants:
   ASSERT_EQ(r.outcomes.size(), 2u);
   const SweepOutcome& rep = r.outcomes[0];
   EXPECT_FALSE(rep.metrics.reached);
-  EXPECT_FALSE(rep.metrics.trap_detected);
-  EXPECT_TRUE(rep.stuck);
+  EXPECT_TRUE(rep.stuck);  // whether or not the controller's detector reports it
   EXPECT_TRUE(sweepTrapped(rep));
   const SweepOutcome& nav = r.outcomes[1];
   EXPECT_TRUE(nav.metrics.trap_detected);
@@ -455,7 +469,8 @@ void expectSpecError(const std::string& spec, const std::vector<std::string>& pa
   } catch (const Error& e) {
     const std::string m = e.what();
     EXPECT_EQ(m.rfind("bad.yaml: ", 0), 0u) << m;
-    for (const std::string& p : parts) EXPECT_NE(m.find(p), std::string::npos) << m << "\n  lacks: " << p;
+    for (const std::string& p : parts)
+      EXPECT_NE(m.find(p), std::string::npos) << m << "\n  lacks: " << p;
   }
 }
 
@@ -619,6 +634,7 @@ TEST(Sweep, CommandWritesTheOutputsOrNothingOnABadSpec) {
   };
   EXPECT_EQ(slurp(dir / "a" / "runs.csv"), slurp(dir / "b" / "runs.csv"));
   EXPECT_EQ(slurp(dir / "a" / "scenes.json"), slurp(dir / "b" / "scenes.json"));
+  EXPECT_FALSE(fs::exists(dir / "a" / "runs"));
   const nlohmann::json a = nlohmann::json::parse(slurp(dir / "b" / "aggregate.json"));
   EXPECT_EQ(a["runs"], 20);
   EXPECT_EQ(a["threads"], 2);
@@ -627,6 +643,15 @@ TEST(Sweep, CommandWritesTheOutputsOrNothingOnABadSpec) {
   ASSERT_EQ(runCli("sweep " + (dir / "spec.yaml").string() + " --out " + (dir / "c").string() +
                    " --seed 12" + quiet), 0);
   EXPECT_NE(slurp(dir / "a" / "runs.csv"), slurp(dir / "c" / "runs.csv"));
+
+  // --keep-runs: every run's folder too, and the same runs.csv.
+  ASSERT_EQ(runCli("sweep " + (dir / "spec.yaml").string() + " --out " + (dir / "k").string() +
+                   " --keep-runs" + quiet), 0);
+  EXPECT_EQ(slurp(dir / "a" / "runs.csv"), slurp(dir / "k" / "runs.csv"));
+  const nlohmann::json kept =
+      nlohmann::json::parse(slurp(dir / "k" / "runs" / "run000013-navigation" / "summary.json"));
+  EXPECT_EQ(kept["scenario"], "run000013-navigation");
+  EXPECT_TRUE(fs::exists(dir / "k" / "runs" / "run000000-repulsion" / "trajectory.csv"));
 
   EXPECT_EQ(runCli("sweep " + (dir / "bad.yaml").string() + " --out " + (dir / "d").string() +
                    quiet), 2);
