@@ -1010,13 +1010,24 @@ std::optional<std::pair<SweepScene, std::vector<Edit>>> drawScene(
 // ---------------------------------------------------------------------------------------------
 // Running
 
+// The steps the stuck test looks at: every `stride`-th and the last. Without --keep-runs exactly
+// these are recorded; with it (every step recorded) the test sees the same ones, so runs.csv does
+// not depend on --keep-runs.
+int stuckStride(const StuckCriterion& c, double dt) {
+  return static_cast<int>(std::clamp(std::floor(c.window / kStuckSamples / dt), 1.0, 1e9));
+}
+
 template <int N>
-bool stuckAtEnd(const std::vector<StepRecord<N>>& records, const StuckCriterion& c) {
+bool stuckAtEnd(const std::vector<StepRecord<N>>& records, const StuckCriterion& c, double dt) {
   if (records.empty()) return false;
   const StepRecord<N>& last = records.back();
   if (last.t < c.window) return false;
-  for (auto it = records.rbegin(); it != records.rend() && it->t >= last.t - c.window - 1e-12; ++it)
+  const long stride = stuckStride(c, dt);
+  for (auto it = records.rbegin(); it != records.rend() && it->t >= last.t - c.window - 1e-12;
+       ++it) {
+    if (it != records.rbegin() && std::lround(it->t / dt) % stride != 0) continue;
     if ((it->x - last.x).norm() > c.distance) return false;
+  }
   return true;
 }
 
@@ -1024,17 +1035,15 @@ template <int N>
 void runOne(const Scenario<N>& given, const StuckCriterion& stuck,
             const std::optional<std::filesystem::path>& keep, SweepOutcome& out) {
   Scenario<N> sc = given;
-  if (!keep) {
-    const double every = stuck.window / kStuckSamples / sc.dt;
-    sc.record_every = static_cast<int>(std::clamp(std::floor(every), 1.0, 1e9));
-  }
+  if (!keep) sc.record_every = stuckStride(stuck, sc.dt);
   SimResult<N> result = simulate(sc);
   out.metrics = result.metrics;
   out.status = result.metrics.status;
   if (result.metrics.error)
     out.error = fmt::format("step {}, t = {} s: {}", result.metrics.error->step,
                             result.metrics.error->time, result.metrics.error->reason);
-  out.stuck = out.status == 0 && !out.metrics.reached && stuckAtEnd<N>(result.records, stuck);
+  out.stuck =
+      out.status == 0 && !out.metrics.reached && stuckAtEnd<N>(result.records, stuck, sc.dt);
   out.obstacles = static_cast<int>(sc.obstacles.size());
   out.start = toStd<N>(sc.start_x);
   out.target = toStd<N>(sc.target.position);
