@@ -10,6 +10,8 @@
 // (and _0obstacles: no sensing at all).
 #include <benchmark/benchmark.h>
 
+#include "impnav/model/dynamics.hpp"
+
 #include <random>
 #include <span>
 #include <vector>
@@ -98,7 +100,8 @@ void controlOnly(benchmark::State& state, Scene<N> s) {
   }
 }
 
-// Control at the sensed state, the actuators clip, the plant (the same arm) takes one Euler step.
+// Control at the sensed state, the actuators clip, the plant (the same arm) takes one Euler step:
+// exactly the loop of simulate() (src/sim/simulate.cpp).
 template <int N>
 void closedLoop(benchmark::State& state, Scene<N> s) {
   ControlState<N> cs;
@@ -111,7 +114,10 @@ void closedLoop(benchmark::State& state, Scene<N> s) {
     const ControlOutput<N> out = controlStep<N>(s.model, s.params, s.target, obstacles, plant.q,
                                                 plant.qd, plant.t, kBenchDt, cs, terms);
     const Vec<N> tau = clipTorque(s.model.params, out.tau);
-    integrate(s.model, plant, tau, kBenchDt, Integrator::euler);
+    // As simulate() does: the controller's arm terms give the plant's start-of-step acceleration.
+    const Vec<N> qdd0 = terms.M.llt().solve(tau - terms.coriolis - terms.gravity -
+                                            frictionTorque(s.model.params, plant.qd));
+    integrateFrom(s.model, plant, tau, qdd0, kBenchDt, Integrator::euler);
     benchmark::DoNotOptimize(plant);
   }
 }
