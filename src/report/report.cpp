@@ -422,7 +422,7 @@ ReportSummary writeReport(const Manifest& manifest, const fs::path& runs_root,
     for (const std::string& w : summary.warnings) page += fmt::format("<li>{}</li>\n", esc(w));
     page += "</ul>\n";
   }
-  page += "</header>\n<main>\n<table class=\"summary\"><thead><tr><th>figure</th><th>what runs"
+  page += "</header>\n<main>\n<table class=\"summary\"><thead><tr><th>figure</th><th>title"
           "</th><th>the thesis' claim</th><th>measured</th><th>result</th></tr></thead><tbody>\n";
   for (const std::string& row : summary_rows) page += row;
   page += "</tbody></table>\n";
