@@ -31,8 +31,11 @@ if(IMPNAV_NATIVE)
   target_compile_options(impnav_build_flags INTERFACE -march=native)
 endif()
 if(IMPNAV_SANITIZE)
+  # GCC warns falsely under the sanitizers (its manual: "sanitizers tend to increase the rate of
+  # false positive warnings, most notably those around -Wmaybe-uninitialized"), e.g. inside
+  # libstdc++'s <regex>: keep -Werror for everything else.
   target_compile_options(impnav_build_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-    -fno-sanitize-recover=undefined)
+    -fno-sanitize-recover=undefined $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(impnav_build_flags INTERFACE -fsanitize=address,undefined)
 endif()
 

@@ -22,7 +22,9 @@ add_test(NAME find_package_consumer
     -DCONSUMER_SOURCE_DIR=${PROJECT_SOURCE_DIR}/examples/consumer
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
     -P ${CMAKE_CURRENT_SOURCE_DIR}/find_package_consumer.cmake)
-set_tests_properties(find_package_consumer PROPERTIES TIMEOUT 600)
+# Label no_asan: the installed package carries no sanitizer flags (they are build-only), so an
+# outside project cannot link a sanitized libimpnav.a; the release and ci presets test it.
+set_tests_properties(find_package_consumer PROPERTIES TIMEOUT 600 LABELS no_asan)
 
 # The report in a real browser (tests/browser, docs/report.md): a fixture writes a report over
 # synthesized runs, then Debian's headless Chromium (driven by playwright-core from npm, installed

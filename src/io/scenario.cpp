@@ -56,6 +56,40 @@ std::string excerpt(std::string_view s) {
   return out;
 }
 
+// Well-formed UTF-8 (RFC 3629: no overlong forms, no surrogates, nothing past U+10FFFF), what
+// the JSON outputs require of every text that reaches them (the name, the description).
+bool validUtf8(std::string_view s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto b = static_cast<unsigned char>(s[i]);
+    std::size_t n = 0;
+    unsigned char lo = 0x80, hi = 0xBF;  // range of the first continuation byte
+    if (b < 0x80) {
+      ++i;
+      continue;
+    } else if (b >= 0xC2 && b <= 0xDF) {
+      n = 1;
+    } else if (b >= 0xE0 && b <= 0xEF) {
+      n = 2;
+      if (b == 0xE0) lo = 0xA0;
+      if (b == 0xED) hi = 0x9F;
+    } else if (b >= 0xF0 && b <= 0xF4) {
+      n = 3;
+      if (b == 0xF0) lo = 0x90;
+      if (b == 0xF4) hi = 0x8F;
+    } else {
+      return false;
+    }
+    if (s.size() - i <= n) return false;
+    for (std::size_t k = 1; k <= n; ++k) {
+      const auto c = static_cast<unsigned char>(s[i + k]);
+      if (k == 1 ? (c < lo || c > hi) : (c < 0x80 || c > 0xBF)) return false;
+    }
+    i += n + 1;
+  }
+  return true;
+}
+
 std::string lower(std::string_view s) {
   std::string out(s);
   for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -167,8 +201,13 @@ class Reader {
       line = fmt::format(" (line {}, column {})", mark.line + 1, mark.column + 1);
     else if (mark.line >= 0)
       line = fmt::format(" (line {})", mark.line + 1);
-    if (path.empty()) throw Error(fmt::format("{}: {}{}", origin_, reason, line));
-    throw Error(fmt::format("{}: {}: {}{}", origin_, path, reason, line));
+    // Keys and yaml-cpp's messages quote the file's bytes as they are: one line, and never a
+    // control byte echoed to the terminal.
+    std::string what = path.empty() ? fmt::format("{}{}", reason, line)
+                                    : fmt::format("{}: {}{}", path, reason, line);
+    for (char& c : what)
+      if (static_cast<unsigned char>(c) < 32 || c == 127) c = '?';
+    throw Error(fmt::format("{}: {}", origin_, what));
   }
   [[noreturn]] void fail(const Value& v, std::string_view reason) const {
     fail(v.mark, v.path, reason);
@@ -295,6 +334,8 @@ bool boolean(const Reader& r, const Value& v) {
 
 std::string text(const Reader& r, const Value& v) {
   if (!v.node.IsScalar()) r.fail(v, fmt::format("must be a text, got {}", describe(v.node)));
+  if (!validUtf8(v.node.Scalar()))
+    r.fail(v, "must be UTF-8 text; this one is not (save the file as UTF-8)");
   return v.node.Scalar();
 }
 
@@ -636,6 +677,7 @@ ControllerParams parseController(const Reader& r, const Map& c) {
 
 bool safeName(const std::string& name) {
   if (name.empty() || name == "." || name == ".." || name.size() > kMaxNameLength) return false;
+  if (!validUtf8(name)) return false;
   return std::none_of(name.begin(), name.end(), [](char c) {
     const auto u = static_cast<unsigned char>(c);
     return c == '/' || c == '\\' || u < 32 || u == 127;

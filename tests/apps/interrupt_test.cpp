@@ -1,0 +1,162 @@
+// No silent data loss (docs/robustness.md): a run killed with SIGKILL at any moment leaves no
+// file under a final name that is not complete. Outputs go to a hidden temporary folder that
+// replaces DIR/<name> only at the end (io/run.hpp), so after a kill DIR holds either the earlier
+// complete run of that name, untouched, or the new complete one; never a mix, never a truncated
+// trajectory.csv or summary.json, and nothing else but hidden temporary names.
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "apps/hardening_support.hpp"
+
+namespace impnav {
+namespace {
+
+using test::fs::path;
+
+const std::string kBody = "robot: {model: elbow3}\nstart: [0.25, 0.25, 0.30]\n"
+                          "target: [0.50, -0.10, 0.25]\n"
+                          "obstacles: [{center: [0.4, 0.0, 0.25], radius: 0.05}]\n"
+                          "controller: {repulsion: {gain: 5000, range: 0.05, damping: 10}}\n";
+
+// A run of 2000 s at dt = 1 ms: 2e6 steps, far longer than the test waits.
+std::string longScenario(const std::string& name) {
+  return "name: " + name + "\n" + kBody +
+         "simulation: {dt: 0.001, duration: 2000, record_every: 100}\n";
+}
+
+std::string shortScenario(const std::string& name) {
+  return "name: " + name + "\n" + kBody + "simulation: {dt: 0.001, duration: 1}\n";
+}
+
+// Starts `impnav run`, waits `delay`, checks it is still running, kills it with SIGKILL.
+void startAndKill(const path& file, const path& out, const path& io, double delay_s) {
+  const test::Child c = test::startCli({"run", file.string(), "--out", out.string(),
+                                        "--no-plots", "--quiet"}, io);
+  std::this_thread::sleep_for(std::chrono::duration<double>(delay_s));
+  int ws = 0;
+  ASSERT_EQ(::waitpid(c.pid, &ws, WNOHANG), 0) << "the run ended before it was killed";
+  ASSERT_EQ(::kill(c.pid, SIGKILL), 0);
+  ASSERT_EQ(::waitpid(c.pid, &ws, 0), c.pid);
+  ASSERT_TRUE(WIFSIGNALED(ws));
+  EXPECT_EQ(WTERMSIG(ws), SIGKILL);
+}
+
+// Every entry of `out` (recursively) other than those under `keep` is hidden (starts with '.').
+void expectOnlyHiddenBesides(const path& out, const path& keep = {}) {
+  if (!test::fs::exists(out)) return;
+  for (auto it = test::fs::recursive_directory_iterator(out);
+       it != test::fs::recursive_directory_iterator(); ++it) {
+    const path p = it->path();
+    if (!keep.empty() && (p == keep || p.parent_path() == keep)) continue;
+    const std::string name = p.filename().string();
+    EXPECT_EQ(name.front(), '.') << "a non-hidden entry after a kill: " << p;
+    EXPECT_NE(name, "trajectory.csv") << p;
+    EXPECT_NE(name, "summary.json") << p;
+    if (it->is_directory() && name.front() == '.') it.disable_recursion_pending();
+  }
+}
+
+TEST(Interrupt, KilledLongRunLeavesNoFinalFile) {
+  const path dir = test::scratchDir();
+  const path file = dir / "long.yaml", out = dir / "out";
+  test::writeText(file, longScenario("long"));
+  startAndKill(file, out, dir, 0.5);
+  EXPECT_FALSE(test::fs::exists(out / "long")) << "a run folder under its final name";
+  for (const std::string& f : test::filesUnder(out)) {
+    const path p(f);
+    EXPECT_NE(p.filename(), "trajectory.csv") << f;
+    EXPECT_NE(p.filename(), "summary.json") << f;
+  }
+  expectOnlyHiddenBesides(out);
+}
+
+TEST(Interrupt, KilledRunDoesNotTouchTheEarlierRunOfTheSameName) {
+  const path dir = test::scratchDir();
+  const path out = dir / "out";
+  test::writeText(dir / "first.yaml", shortScenario("same"));
+  const test::CliResult first =
+      test::runCli({"run", (dir / "first.yaml").string(), "--out", out.string(), "--no-plots",
+                    "--quiet"}, dir);
+  ASSERT_EQ(first.status, 0) << first.err;
+  const std::vector<std::string> files_before = test::filesUnder(out / "same");
+  const std::string csv = test::readText(out / "same" / "trajectory.csv");
+  const std::string summary = test::readText(out / "same" / "summary.json");
+  ASSERT_FALSE(csv.empty());
+  ASSERT_FALSE(summary.empty());
+
+  test::writeText(dir / "second.yaml", longScenario("same"));
+  startAndKill(dir / "second.yaml", out, dir, 0.5);
+  EXPECT_EQ(test::filesUnder(out / "same"), files_before);
+  EXPECT_TRUE(test::readText(out / "same" / "trajectory.csv") == csv) << "half-replaced";
+  EXPECT_TRUE(test::readText(out / "same" / "summary.json") == summary) << "half-replaced";
+  expectOnlyHiddenBesides(out, out / "same");
+}
+
+// Kills at many moments spread over a whole run, including while its files are written and moved
+// into place. Runs are deterministic, so any trajectory.csv or summary.json under the final name
+// must be byte-identical to the complete reference (summary.json but for wall_time_s): a partial
+// file cannot pass.
+TEST(Interrupt, KilledAtAnyMomentLeavesOldOrCompleteNeverPartial) {
+  const path dir = test::scratchDir();
+  const path file = dir / "mid.yaml", ref_out = dir / "ref";
+  // 20 s at 1 ms, every step recorded: a trajectory.csv of several MB, so that writing it takes
+  // a measurable share of the run.
+  test::writeText(file, "name: mid\n" + kBody + "simulation: {dt: 0.001, duration: 20}\n");
+  const auto t0 = std::chrono::steady_clock::now();
+  const test::CliResult ref = test::runCli(
+      {"run", file.string(), "--out", ref_out.string(), "--no-plots", "--quiet"}, dir);
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_EQ(ref.status, 0) << ref.err;
+  const std::string ref_csv = test::readText(ref_out / "mid" / "trajectory.csv");
+  const auto dropWall = [](const std::string& s) {
+    std::string out;
+    for (const std::string& l : test::lines(s))
+      if (l.find("\"wall_time_s\":") == std::string::npos) out += l + "\n";
+    return out;
+  };
+  const std::string ref_summary = dropWall(test::readText(ref_out / "mid" / "summary.json"));
+
+  int killed = 0, completed = 0;
+  for (int i = 0; i < 8; ++i) {
+    const path out = dir / ("kill" + std::to_string(i));
+    // From half the run's time to just past its end, where the files are written.
+    const double delay = total * (0.5 + 0.6 * i / 7.0);
+    const test::Child c = test::startCli({"run", file.string(), "--out", out.string(),
+                                          "--no-plots", "--quiet"}, dir);
+    std::this_thread::sleep_for(std::chrono::duration<double>(delay));
+    int ws = 0;
+    if (::waitpid(c.pid, &ws, WNOHANG) == 0) {
+      ::kill(c.pid, SIGKILL);
+      ::waitpid(c.pid, &ws, 0);
+      ++killed;
+    } else {
+      ++completed;
+    }
+    const path run = out / "mid";
+    if (test::fs::exists(run / "trajectory.csv")) {
+      EXPECT_TRUE(test::readText(run / "trajectory.csv") == ref_csv) << "partial trajectory.csv";
+    }
+    if (test::fs::exists(run / "summary.json")) {
+      EXPECT_EQ(dropWall(test::readText(run / "summary.json")), ref_summary);
+    }
+    // A final folder, when there is one, is complete.
+    if (test::fs::exists(run)) {
+      EXPECT_TRUE(test::fs::exists(run / "trajectory.csv"));
+      EXPECT_TRUE(test::fs::exists(run / "summary.json"));
+    }
+    expectOnlyHiddenBesides(out, run);
+  }
+  EXPECT_GT(killed, 0);
+  RecordProperty("killed", killed);
+  RecordProperty("completed", completed);
+}
+
+}  // namespace
+}  // namespace impnav
