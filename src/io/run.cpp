@@ -30,9 +30,19 @@ RunOutcome runOne(const Scenario<N>& sc, const std::filesystem::path& out_root,
   writeFileAtomically(tmp_dir / "trajectory.csv", trajectoryCsv(result));
   writeFileAtomically(tmp_dir / "summary.json", summaryJson(sc, result).dump(2) + "\n");
   if (options.plots && options.plot) options.plot(tmp_dir);
-  fs::remove_all(final_dir, ec);
+  // An earlier run of that name is moved aside (one atomic rename) before the new one moves in,
+  // and deleted only then: deleting it in place would leave it half-deleted if killed meanwhile.
+  const fs::path old_dir = out_root / fmt::format(".{}.old-{}", sc.name, ::getpid());
+  fs::remove_all(old_dir, ec);
+  if (fs::exists(final_dir, ec)) {
+    fs::rename(final_dir, old_dir, ec);
+    if (ec)
+      throw Error(fmt::format("{}: cannot move the earlier run aside: {}", final_dir.string(),
+                              ec.message()));
+  }
   fs::rename(tmp_dir, final_dir, ec);
   if (ec) throw Error(fmt::format("{}: cannot move the run into place: {}", final_dir.string(), ec.message()));
+  fs::remove_all(old_dir, ec);
 
   RunOutcome outcome;
   outcome.name = sc.name;

@@ -100,14 +100,29 @@ TEST(Interrupt, KilledRunDoesNotTouchTheEarlierRunOfTheSameName) {
 }
 
 // Kills at many moments spread over a whole run, including while its files are written and moved
-// into place. Runs are deterministic, so any trajectory.csv or summary.json under the final name
-// must be byte-identical to the complete reference (summary.json but for wall_time_s): a partial
-// file cannot pass.
+// into place over an earlier complete run of the same name. Runs are deterministic, so the
+// folder under the final name must be, file for file and byte for byte, either the earlier run or
+// the complete new one (summary.json compared without wall_time_s); and when it is missing (killed
+// between the two renames), the earlier run is still whole under a hidden name.
 TEST(Interrupt, KilledAtAnyMomentLeavesOldOrCompleteNeverPartial) {
   const path dir = test::scratchDir();
-  const path file = dir / "mid.yaml", ref_out = dir / "ref";
-  // 20 s at 1 ms, every step recorded: a trajectory.csv of several MB, so that writing it takes
-  // a measurable share of the run.
+  const path file = dir / "mid.yaml", ref_out = dir / "ref", early_out = dir / "early";
+  const auto dropWall = [](const std::string& s) {
+    std::string out;
+    for (const std::string& l : test::lines(s))
+      if (l.find("\"wall_time_s\":") == std::string::npos) out += l + "\n";
+    return out;
+  };
+  // The earlier run: 1 s of the same scene.
+  test::writeText(dir / "early.yaml", shortScenario("mid"));
+  const test::CliResult early = test::runCli(
+      {"run", (dir / "early.yaml").string(), "--out", early_out.string(), "--no-plots",
+       "--quiet"}, dir);
+  ASSERT_EQ(early.status, 0) << early.err;
+  const std::string early_csv = test::readText(early_out / "mid" / "trajectory.csv");
+  const std::string early_summary = dropWall(test::readText(early_out / "mid" / "summary.json"));
+  // The new run: 20 s at 1 ms, every step recorded, a trajectory.csv of several MB, so that
+  // writing it takes a measurable share of the run.
   test::writeText(file, "name: mid\n" + kBody + "simulation: {dt: 0.001, duration: 20}\n");
   const auto t0 = std::chrono::steady_clock::now();
   const test::CliResult ref = test::runCli(
@@ -115,17 +130,14 @@ TEST(Interrupt, KilledAtAnyMomentLeavesOldOrCompleteNeverPartial) {
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_EQ(ref.status, 0) << ref.err;
   const std::string ref_csv = test::readText(ref_out / "mid" / "trajectory.csv");
-  const auto dropWall = [](const std::string& s) {
-    std::string out;
-    for (const std::string& l : test::lines(s))
-      if (l.find("\"wall_time_s\":") == std::string::npos) out += l + "\n";
-    return out;
-  };
   const std::string ref_summary = dropWall(test::readText(ref_out / "mid" / "summary.json"));
+  ASSERT_NE(early_csv, ref_csv);
 
   int killed = 0, completed = 0;
   for (int i = 0; i < 8; ++i) {
     const path out = dir / ("kill" + std::to_string(i));
+    test::fs::create_directories(out);
+    test::fs::copy(early_out / "mid", out / "mid", test::fs::copy_options::recursive);
     // From half the run's time to just past its end, where the files are written.
     const double delay = total * (0.5 + 0.6 * i / 7.0);
     const test::Child c = test::startCli({"run", file.string(), "--out", out.string(),
@@ -140,18 +152,24 @@ TEST(Interrupt, KilledAtAnyMomentLeavesOldOrCompleteNeverPartial) {
       ++completed;
     }
     const path run = out / "mid";
-    if (test::fs::exists(run / "trajectory.csv")) {
-      EXPECT_TRUE(test::readText(run / "trajectory.csv") == ref_csv) << "partial trajectory.csv";
-    }
-    if (test::fs::exists(run / "summary.json")) {
-      EXPECT_EQ(dropWall(test::readText(run / "summary.json")), ref_summary);
-    }
-    // A final folder, when there is one, is complete.
     if (test::fs::exists(run)) {
-      EXPECT_TRUE(test::fs::exists(run / "trajectory.csv"));
-      EXPECT_TRUE(test::fs::exists(run / "summary.json"));
+      const std::string csv = test::readText(run / "trajectory.csv");
+      const std::string summary = dropWall(test::readText(run / "summary.json"));
+      const bool is_early = csv == early_csv && summary == early_summary;
+      const bool is_new = csv == ref_csv && summary == ref_summary;
+      EXPECT_TRUE(is_early || is_new) << "kill " << i << ": " << run << " is neither the earlier "
+                                      << "run nor the complete new one";
+      EXPECT_EQ(test::filesUnder(run).size(), 2u);
+      expectOnlyHiddenBesides(out, run);
+    } else {
+      // Between the two renames: the earlier run whole under its hidden name.
+      bool kept = false;
+      for (const auto& e : test::fs::directory_iterator(out))
+        if (e.path().filename().string().rfind(".mid.old-", 0) == 0)
+          kept = test::readText(e.path() / "trajectory.csv") == early_csv;
+      EXPECT_TRUE(kept) << "kill " << i << ": the earlier run is lost";
+      expectOnlyHiddenBesides(out);
     }
-    expectOnlyHiddenBesides(out, run);
   }
   EXPECT_GT(killed, 0);
   RecordProperty("killed", killed);
