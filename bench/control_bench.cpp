@@ -115,8 +115,7 @@ void closedLoop(benchmark::State& state, Scene<N> s) {
                                                 plant.qd, plant.t, kBenchDt, cs, terms);
     const Vec<N> tau = clipTorque(s.model.params, out.tau);
     // As simulate() does: the controller's arm terms give the plant's start-of-step acceleration.
-    const Vec<N> qdd0 = terms.M.llt().solve(tau - terms.coriolis - terms.gravity -
-                                            frictionTorque(s.model.params, plant.qd));
+    const Vec<N> qdd0 = accelerationFromTerms(s.model, terms, plant.qd, tau);
     integrateFrom(s.model, plant, tau, qdd0, kBenchDt, Integrator::euler);
     benchmark::DoNotOptimize(plant);
   }

@@ -29,11 +29,12 @@ bool updateNavigation(const NavigationParams& np, const RepulsionParams& rp,
     return false;
   }
   const double range = rp.enabled ? rp.range : 0.0;
-  const bool slow = xdot.norm() < np.trap_speed;
-  const bool blocked = !lineOfSightClear<N>(obstacles, x, xd);
+  const bool slow = xdot.squaredNorm() < np.trap_speed * np.trap_speed;
+  // The line of sight (a pass over every obstacle) only when its answer can matter.
+  const auto blocked = [&] { return !lineOfSightClear<N>(obstacles, x, xd); };
   if (nav.mode == ControlMode::impedance) {
     const bool near = sensed.distance < range;
-    nav.slow_time = (slow && near && blocked) ? nav.slow_time + dt : 0.0;
+    nav.slow_time = (slow && near && blocked()) ? nav.slow_time + dt : 0.0;
     if (nav.slow_time >= np.trap_time) {
       // Without navigation the trap is only detected and reported (Figs. 4.3.1–4.3.2).
       nav.slow_time = -1e300;  // report each trap once while it lasts
@@ -48,7 +49,7 @@ bool updateNavigation(const NavigationParams& np, const RepulsionParams& rp,
     return false;
   }
   // Navigating: leave when the line of sight is free; reverse the side on a stall.
-  if (!blocked) {
+  if (!blocked()) {
     nav.mode = ControlMode::impedance;
     nav.slow_time = 0.0;
     return false;

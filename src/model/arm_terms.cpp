@@ -159,16 +159,19 @@ void elbow3Terms(const Model<3>& model, const Vec<3>& q, const Vec<3>& qd, ArmTe
   elbow3Dynamics(model, t, qd, out.M, out.coriolis, out.gravity);
 }
 
+// M = diag(M11, B) with B the 2 x 2 block of joints 2, 3 (SPD): Cramer's rule on B.
+Vec<3> elbow3Solve(const Mat<3>& M, const Vec<3>& r) {
+  const double inv_det = 1.0 / (M(1, 1) * M(2, 2) - M(1, 2) * M(1, 2));
+  return Vec<3>(r[0] / M(0, 0), (M(2, 2) * r[1] - M(1, 2) * r[2]) * inv_det,
+                (M(1, 1) * r[2] - M(1, 2) * r[1]) * inv_det);
+}
+
 Vec<3> elbow3ForwardDynamics(const Model<3>& model, const Vec<3>& q, const Vec<3>& qd,
                              const Vec<3>& tau) {
   Mat<3> M;
   Vec<3> coriolis, gravity;
   elbow3Dynamics(model, elbow3Trig(q), qd, M, coriolis, gravity);
-  const Vec<3> r = tau - coriolis - gravity - frictionTorque(model.params, qd);
-  // M = diag(M11, B) with B the 2 x 2 block of joints 2, 3 (SPD): Cramer's rule on B.
-  const double inv_det = 1.0 / (M(1, 1) * M(2, 2) - M(1, 2) * M(1, 2));
-  return Vec<3>(r[0] / M(0, 0), (M(2, 2) * r[1] - M(1, 2) * r[2]) * inv_det,
-                (M(1, 1) * r[2] - M(1, 2) * r[1]) * inv_det);
+  return elbow3Solve(M, tau - coriolis - gravity - frictionTorque(model.params, qd));
 }
 
 bool elbow3Structure(const Model<3>& m) {
@@ -248,15 +251,19 @@ void planar2Terms(const Model<2>& model, const Vec<2>& q, const Vec<2>& qd, ArmT
   planar2Dynamics(model, t, qd, out.M, out.coriolis, out.gravity);
 }
 
+// M is 2 x 2 SPD: Cramer's rule.
+Vec<2> planar2Solve(const Mat<2>& M, const Vec<2>& r) {
+  const double inv_det = 1.0 / (M(0, 0) * M(1, 1) - M(0, 1) * M(0, 1));
+  return Vec<2>((M(1, 1) * r[0] - M(0, 1) * r[1]) * inv_det,
+                (M(0, 0) * r[1] - M(0, 1) * r[0]) * inv_det);
+}
+
 Vec<2> planar2ForwardDynamics(const Model<2>& model, const Vec<2>& q, const Vec<2>& qd,
                               const Vec<2>& tau) {
   Mat<2> M;
   Vec<2> coriolis, gravity;
   planar2Dynamics(model, planar2Trig(q), qd, M, coriolis, gravity);
-  const Vec<2> r = tau - coriolis - gravity - frictionTorque(model.params, qd);
-  const double inv_det = 1.0 / (M(0, 0) * M(1, 1) - M(0, 1) * M(0, 1));
-  return Vec<2>((M(1, 1) * r[0] - M(0, 1) * r[1]) * inv_det,
-                (M(0, 0) * r[1] - M(0, 1) * r[0]) * inv_det);
+  return planar2Solve(M, tau - coriolis - gravity - frictionTorque(model.params, qd));
 }
 
 bool planar2Structure(const Model<2>& m) {
@@ -312,12 +319,32 @@ Vec<N> forwardDynamicsFast(const Model<N>& model, const Vec<N>& q, const Vec<N>&
     return planar2ForwardDynamics(model, q, qd, tau);
 }
 
+template <int N>
+Vec<N> solveMassMatrix(const Model<N>& model, const Mat<N>& M, const Vec<N>& r) {
+  if (!model.closed_form) return M.llt().solve(r);
+  if constexpr (N == 3)
+    return elbow3Solve(M, r);
+  else
+    return planar2Solve(M, r);
+}
+
+template <int N>
+Vec<N> accelerationFromTerms(const Model<N>& model, const ArmTerms<N>& terms, const Vec<N>& qd,
+                             const Vec<N>& tau) {
+  return solveMassMatrix(model, terms.M,
+                         Vec<N>(tau - terms.coriolis - terms.gravity -
+                                frictionTorque(model.params, qd)));
+}
+
 #define IMPNAV_INSTANTIATE(N)                                                                     \
   template bool hasClosedForm(const Model<N>&);                                                   \
   template void computeArmTerms(const Model<N>&, const Vec<N>&, const Vec<N>&, ArmTerms<N>&);     \
   template void computeArmTermsGeneric(const Model<N>&, const Vec<N>&, const Vec<N>&,             \
                                        ArmTerms<N>&);                                             \
-  template Vec<N> forwardDynamicsFast(const Model<N>&, const Vec<N>&, const Vec<N>&, const Vec<N>&);
+  template Vec<N> forwardDynamicsFast(const Model<N>&, const Vec<N>&, const Vec<N>&, const Vec<N>&); \
+  template Vec<N> solveMassMatrix(const Model<N>&, const Mat<N>&, const Vec<N>&);                 \
+  template Vec<N> accelerationFromTerms(const Model<N>&, const ArmTerms<N>&, const Vec<N>&,       \
+                                        const Vec<N>&);
 IMPNAV_INSTANTIATE(2)
 IMPNAV_INSTANTIATE(3)
 #undef IMPNAV_INSTANTIATE

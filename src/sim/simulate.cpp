@@ -142,8 +142,7 @@ SimResult<N> simulate(const Scenario<N>& sc, const std::function<void(double)>& 
 
     // The controller's model is the plant's, so its arm terms at this state give the plant's
     // acceleration without another dynamics evaluation.
-    const Vec<N> qdd0 = terms.M.llt().solve(tau - terms.coriolis - terms.gravity -
-                                            frictionTorque(plant.params, state.qd));
+    const Vec<N> qdd0 = accelerationFromTerms(plant, terms, state.qd, tau);
     integrateFrom(plant, state, tau, qdd0, sc.dt, sc.integrator);
     m.steps = k + 1;
     if (auto fault = stateFault(state)) {

@@ -344,6 +344,10 @@ void fastPlantMatchesGeneric(const ArmParameters<N>& defaults, std::uint64_t sal
       const Vec<N> rhs = tau - bias(m, q, qd) - frictionTorque(p, qd);
       const double scale = M.inverse().norm() * rhs.norm();
       qdd_err.update(relErr(a, b, scale), w);
+      // The same acceleration from the arm terms of the state (simulate()'s path).
+      ArmTerms<N> terms;
+      computeArmTerms(m, q, qd, terms);
+      qdd_err.update(relErr(accelerationFromTerms(m, terms, qd, tau), b, scale), w + " (terms)");
       for (Integrator integrator :
            {Integrator::euler, Integrator::semi_implicit, Integrator::rk4}) {
         PlantState<N> s1{q, qd, 0.0}, s2{q, qd, 0.0};

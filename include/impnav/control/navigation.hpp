@@ -53,10 +53,10 @@ template <int N>
 bool lineOfSightClear(std::span<const Obstacle<N>> obstacles, const Vec<N>& a, const Vec<N>& b) {
   const Vec<N> d = b - a;
   const double dd = d.squaredNorm();
+  const double inv_dd = dd > 0.0 ? 1.0 / dd : 0.0;
   for (const Obstacle<N>& o : obstacles) {
-    double s = dd > 0.0 ? (o.center - a).dot(d) / dd : 0.0;
-    s = std::clamp(s, 0.0, 1.0);
-    if ((a + s * d - o.center).norm() <= o.radius) return false;
+    const double s = std::clamp((o.center - a).dot(d) * inv_dd, 0.0, 1.0);
+    if ((a + s * d - o.center).squaredNorm() <= o.radius * o.radius) return false;
   }
   return true;
 }

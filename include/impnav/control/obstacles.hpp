@@ -35,16 +35,27 @@ struct SensedPoint {
 template <int N>
 SensedPoint<N> senseClosest(std::span<const Obstacle<N>> obstacles, const Vec<N>& x) {
   SensedPoint<N> best;
+  double best_dn = 0.0;  // |x − centre| of the best so far [m]
   for (int i = 0; i < static_cast<int>(obstacles.size()); ++i) {
     const Obstacle<N>& o = obstacles[i];
-    const Vec<N> d = x - o.center;
-    const double dn = d.norm();
+    const double d2 = (x - o.center).squaredNorm();
+    if (best.valid) {
+      // A candidate can only win if |x − c| < best.distance + r: compared squared, so losers cost
+      // no square root (the exact test below has a 1e-12 m margin; rounding here is ~1e-16 m).
+      const double reach = best.distance + o.radius;
+      if (reach <= 0.0 || d2 > reach * reach) continue;
+    }
+    const double dn = std::sqrt(d2);
     const double dist = dn - o.radius;
     if (best.valid && !(dist < best.distance - 1e-12)) continue;
     best.valid = true;
     best.index = i;
     best.distance = dist;
-    best.normal = dn > 0.0 ? Vec<N>(d / dn) : Vec<N>(Vec<N>::UnitX());
+    best_dn = dn;
+  }
+  if (best.valid) {
+    const Obstacle<N>& o = obstacles[best.index];
+    best.normal = best_dn > 0.0 ? Vec<N>((x - o.center) / best_dn) : Vec<N>(Vec<N>::UnitX());
     best.point = o.center + o.radius * best.normal;
   }
   return best;

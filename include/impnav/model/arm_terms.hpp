@@ -40,6 +40,18 @@ template <int N>
 Vec<N> forwardDynamicsFast(const Model<N>& model, const Vec<N>& q, const Vec<N>& qd,
                            const Vec<N>& tau);
 
+// M⁻¹ r [rad/s^2] for the mass matrix M of this model: with the structure of M when
+// model.closed_form (as forwardDynamicsFast), a Cholesky solve otherwise. Allocates nothing.
+template <int N>
+Vec<N> solveMassMatrix(const Model<N>& model, const Mat<N>& M, const Vec<N>& r);
+
+// The plant's q̈ = M⁻¹ (τ − C q̇ − G − F(q̇)) [rad/s^2] from arm terms already computed at (q, q̇)
+// (the controller's, when its model is the plant's: simulate() then needs no second dynamics
+// evaluation for the start of a step). Allocates nothing.
+template <int N>
+Vec<N> accelerationFromTerms(const Model<N>& model, const ArmTerms<N>& terms, const Vec<N>& qd,
+                             const Vec<N>& tau);
+
 // Whether the chain has exactly the structure the closed forms assume (exact comparisons):
 //   elbow3 (N = 3): joint 1 about z0 through (0, 0, L1); frame 2 at the shoulder turned +90 deg
 //     about x1 (the Craig table of A.1.1); frame 3 at (L2, 0, 0) of frame 2; tool at (L3, 0, 0)
