@@ -75,4 +75,14 @@ ParsedList parseNumberList(std::string_view text, char separator) {
   return out;
 }
 
+std::string printableExcerpt(std::string_view text) {
+  std::string out;
+  for (char c : text.substr(0, 40)) {
+    const auto u = static_cast<unsigned char>(c);
+    out += (u < 32 || u == 127) ? '?' : c;
+  }
+  if (text.size() > 40) out += "...";
+  return out;
+}
+
 }  // namespace impnav

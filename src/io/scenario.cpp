@@ -45,17 +45,6 @@ constexpr double kMaxTargetSamples = 2e5;
 // ---------------------------------------------------------------------------------------------
 // Messages
 
-// A printable excerpt of user text: at most 40 characters, control bytes shown as '?'.
-std::string excerpt(std::string_view s) {
-  std::string out;
-  for (char c : s.substr(0, 40)) {
-    const auto u = static_cast<unsigned char>(c);
-    out += (u < 32 || u == 127) ? '?' : c;
-  }
-  if (s.size() > 40) out += "...";
-  return out;
-}
-
 // Well-formed UTF-8 (RFC 3629: no overlong forms, no surrogates, nothing past U+10FFFF), what
 // the JSON outputs require of every text that reaches them (the name, the description).
 bool validUtf8(std::string_view s) {
@@ -118,8 +107,8 @@ std::string describe(const YAML::Node& n) {
     case YAML::NodeType::Scalar: {
       const std::string& s = n.Scalar();
       const bool numeric = parseFiniteDouble(s).has_value();
-      if (numeric && !isQuoted(n)) return excerpt(s);
-      std::string out = fmt::format("\"{}\"", excerpt(s));
+      if (numeric && !isQuoted(n)) return printableExcerpt(s);
+      std::string out = fmt::format("\"{}\"", printableExcerpt(s));
       if (numeric) out += " (a quoted string, not a number)";
       else if (looksNonFinite(s)) out += " (NaN and infinity are not allowed)";
       return out;
@@ -246,8 +235,8 @@ class Map {
         r_.fail(key.Mark(), self_.path,
                 fmt::format("a key must be a plain name, got {}", describe(key)));
       const std::string name = key.Scalar();
-      // Allowed keys are plain names, so excerpt() only changes keys that are reported unknown.
-      const std::string path = childPath(self_.path, excerpt(name));
+      // Allowed keys are plain names, so printableExcerpt() only changes keys that are reported unknown.
+      const std::string path = childPath(self_.path, printableExcerpt(name));
       // Unknown first: then at most one entry per allowed key is kept, and the duplicate scan
       // stays short whatever the file holds.
       if (std::find(allowed_.begin(), allowed_.end(), name) == allowed_.end())
@@ -751,13 +740,13 @@ Scenario<N> buildScenario(const Reader& r, const Map& top, const Map& robot,
     if (!safeName(s.name))
       r.fail(*v, fmt::format("\"{}\" is not a safe folder name: it must be 1 to {} characters, "
                              "without '/', '\\' or control characters, and not \".\" or \"..\"",
-                             excerpt(s.name), kMaxNameLength));
+                             printableExcerpt(s.name), kMaxNameLength));
   } else {
     s.name = std::filesystem::path(origin).stem().string();
     if (!safeName(s.name))
       r.fail(top.self().mark, "name",
              fmt::format("the default (the file's stem, \"{}\") is not a safe folder name; set "
-                         "name", excerpt(s.name)));
+                         "name", printableExcerpt(s.name)));
   }
   if (auto v = top.get("description")) s.description = text(r, *v);
 
@@ -861,7 +850,7 @@ YAML::Node loadOneDocument(const Reader& r, const std::string& yaml_text) {
       if (stuck || (at < yaml_text.size() && yaml_text[at] == ','))
         r.fail(bad, "",
                fmt::format("malformed YAML: unexpected '{}'",
-                           at < yaml_text.size() ? excerpt(yaml_text.substr(at, 1)) : ""),
+                           at < yaml_text.size() ? printableExcerpt(yaml_text.substr(at, 1)) : ""),
                true);
       const std::size_t n = counter.starts.size();
       r.fail(second, "",

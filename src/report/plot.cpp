@@ -392,6 +392,13 @@ std::string pictureLoop(const std::string& file_stem, int w, int h) {
                      w, h, q(file_stem));
 }
 
+// One gnuplot `plot` (or `splot`) command of the given parts, one per line.
+void plotCommand(Script& s, const std::vector<std::string>& parts, const char* command = "plot") {
+  s("  {} \\", command);
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    s("    {}{}", parts[i], i + 1 < parts.size() ? ", \\" : "");
+}
+
 // The start / target / end marks of a run, as datablocks $<var>marks index 0, 1, 2.
 void marks(Script& s, const RunPlot& r) {
   const int dims = r.scan.task_dims;
@@ -513,9 +520,7 @@ void planePicture(Script& s, const std::vector<RunPlot>& runs, int a, int b,
     parts.push_back(fmt::format("keyentry with boxes fc rgb '{}' fs transparent solid 0.35 "
                                 "border lc rgb '#555555' title 'obstacle'",
                                 kObstacleFill));
-  s.raw("  plot \\\n");
-  for (std::size_t i = 0; i < parts.size(); ++i)
-    s("    {}{}", parts[i], i + 1 < parts.size() ? ", \\" : "");
+  plotCommand(s, parts);
   s("  unset output");
   s("}}");
   s("");
@@ -628,9 +633,7 @@ void spacePicture(Script& s, const std::vector<RunPlot>& runs, const std::string
     parts.push_back("keyentry with points pt 3 ps 2 lw 2 lc rgb '#555555' title 'target'");
     parts.push_back("keyentry with points pt 6 ps 1.4 lw 1.5 lc rgb '#555555' title 'end'");
   }
-  s.raw("  splot \\\n");
-  for (std::size_t i = 0; i < parts.size(); ++i)
-    s("    {}{}", parts[i], i + 1 < parts.size() ? ", \\" : "");
+  plotCommand(s, parts, "splot");
   s("  unset output");
   s("}}");
   s("");
@@ -740,6 +743,45 @@ void eventMarks(Script& s, const RunPlot& r, bool keyed, std::vector<std::string
   }
 }
 
+// A panel of one curve per joint against time (columns <column>1..n) with dotted lines at the
+// limits (pairs min, max per joint) that fit the scale; the others are named in the title.
+struct JointPanel {
+  const char* column;     // CSV column prefix: "q", "tau"
+  const char* symbol;     // in the legend: "q", "τ"
+  const char* title;      // "(b) joint angles"
+  const char* ylabel;     // "angle [rad]"
+  double min_span;        // smallest y span shown (panelRange) [rad or N m]
+  bool symmetric_limits;  // ±l (torques) rather than [min, max]
+};
+
+void jointPanel(Script& s, const RunPlot& r, bool nav, const JointPanel& panel,
+                const std::vector<double>& limits) {
+  Range y;
+  for (int j = 1; j <= r.scan.joints; ++j) {
+    const Range a = r.range(fmt::format("{}{}", panel.column, j));
+    y.add(a.lo), y.add(a.hi);
+  }
+  std::vector<bool> shown;
+  const Range py = panelRange(y, limits, panel.min_span, shown);
+  const std::string off = offScale(limits, shown, panel.symbol, panel.symmetric_limits);
+  s("  set title {}", q(panel.title + (off.empty() ? std::string()
+                                                  : " (limits off the scale: " + off + ")")));
+  s("  set ylabel '{}'", panel.ylabel);
+  s("  set yrange {}", py.gp());
+  std::vector<std::string> parts;
+  eventMarks(s, r, false, parts);
+  if (nav) parts.push_back(navigationShade(r, py, false));
+  for (int j = 1; j <= r.scan.joints; ++j)
+    parts.push_back(fmt::format("{} skip 1 every {} using {}:{} with lines lw 2 lc rgb '{}' "
+                                "title '{}{}'",
+                                dataVar(r), everyVar(r), colVar(r, "t"),
+                                colVar(r, fmt::format("{}{}", panel.column, j)),
+                                kColour[(j - 1) % 6], panel.symbol, j));
+  limitLines(parts, limits, shown, panel.symbol);
+  plotCommand(s, parts);
+  s("  unset arrow; unset label");
+}
+
 // The thesis' three panels of one run.
 void timePicture(Script& s, const RunPlot& r, const std::string& file_stem,
                  const std::string& title) {
@@ -780,78 +822,22 @@ void timePicture(Script& s, const RunPlot& r, const std::string& file_stem,
                                   colVar(r, std::string("target_") + kAxis[d]), kColour[d],
                                   kAxis[d]));
     parts.insert(parts.end(), events.begin(), events.end());
-    s.raw("  plot \\\n");
-    for (std::size_t i = 0; i < parts.size(); ++i)
-      s("    {}{}", parts[i], i + 1 < parts.size() ? ", \\" : "");
+    plotCommand(s, parts);
     s("  unset arrow; unset label");
   }
-  // (b) joint angles and their limits
-  {
-    Range y;
-    std::vector<double> limits;
-    for (int j = 1; j <= n; ++j) {
-      const Range a = r.range(fmt::format("q{}", j));
-      y.add(a.lo), y.add(a.hi);
-      if (static_cast<int>(r.meta.joint_limits.size()) >= j) {
-        limits.push_back(r.meta.joint_limits[j - 1][0]);
-        limits.push_back(r.meta.joint_limits[j - 1][1]);
-      } else {
-        limits.push_back(kNaN), limits.push_back(kNaN);
-      }
-    }
-    std::vector<bool> shown;
-    const Range py = panelRange(y, limits, 0.2, shown);
-    const std::string off = offScale(limits, shown, "q", false);
-    s("  set title {}", q("(b) joint angles" +
-                          (off.empty() ? std::string() : " (limits off the scale: " + off + ")")));
-    s("  set ylabel 'angle [rad]'");
-    s("  set yrange {}", py.gp());
-    std::vector<std::string> parts;
-    eventMarks(s, r, false, parts);
-    if (nav) parts.push_back(navigationShade(r, py, false));
-    for (int j = 1; j <= n; ++j)
-      parts.push_back(fmt::format("{} skip 1 every {} using {}:{} with lines lw 2 lc rgb '{}' "
-                                  "title 'q{}'",
-                                  dataVar(r), everyVar(r), colVar(r, "t"),
-                                  colVar(r, fmt::format("q{}", j)), kColour[(j - 1) % 6], j));
-    limitLines(parts, limits, shown, "q");
-    s.raw("  plot \\\n");
-    for (std::size_t i = 0; i < parts.size(); ++i)
-      s("    {}{}", parts[i], i + 1 < parts.size() ? ", \\" : "");
-    s("  unset arrow; unset label");
+  // (b) joint angles and (c) actuator torques, each with its limits
+  std::vector<double> q_limits, tau_limits;
+  for (int j = 1; j <= n; ++j) {
+    const bool has_q = static_cast<int>(r.meta.joint_limits.size()) >= j;
+    q_limits.push_back(has_q ? r.meta.joint_limits[j - 1][0] : kNaN);
+    q_limits.push_back(has_q ? r.meta.joint_limits[j - 1][1] : kNaN);
+    const double l =
+        static_cast<int>(r.meta.torque_limits.size()) >= j ? r.meta.torque_limits[j - 1] : kInf;
+    tau_limits.push_back(-l), tau_limits.push_back(l);
   }
-  // (c) actuator torques and their limits
-  {
-    Range y;
-    std::vector<double> limits;
-    for (int j = 1; j <= n; ++j) {
-      const Range a = r.range(fmt::format("tau{}", j));
-      y.add(a.lo), y.add(a.hi);
-      const double l = static_cast<int>(r.meta.torque_limits.size()) >= j
-                           ? r.meta.torque_limits[j - 1] : kInf;
-      limits.push_back(-l), limits.push_back(l);
-    }
-    std::vector<bool> shown;
-    const Range py = panelRange(y, limits, 0.1, shown);
-    const std::string off = offScale(limits, shown, "τ", true);
-    s("  set title {}", q("(c) actuator torques" +
-                          (off.empty() ? std::string() : " (limits off the scale: " + off + ")")));
-    s("  set ylabel 'torque [N m]'");
-    s("  set yrange {}", py.gp());
-    std::vector<std::string> parts;
-    eventMarks(s, r, false, parts);
-    if (nav) parts.push_back(navigationShade(r, py, false));
-    for (int j = 1; j <= n; ++j)
-      parts.push_back(fmt::format("{} skip 1 every {} using {}:{} with lines lw 2 lc rgb '{}' "
-                                  "title 'τ{}'",
-                                  dataVar(r), everyVar(r), colVar(r, "t"),
-                                  colVar(r, fmt::format("tau{}", j)), kColour[(j - 1) % 6], j));
-    limitLines(parts, limits, shown, "τ");
-    s.raw("  plot \\\n");
-    for (std::size_t i = 0; i < parts.size(); ++i)
-      s("    {}{}", parts[i], i + 1 < parts.size() ? ", \\" : "");
-    s("  unset arrow; unset label");
-  }
+  jointPanel(s, r, nav, {"q", "q", "(b) joint angles", "angle [rad]", 0.2, false}, q_limits);
+  jointPanel(s, r, nav, {"tau", "τ", "(c) actuator torques", "torque [N m]", 0.1, true},
+             tau_limits);
   s("  unset multiplot");
   s("  unset output");
   s("}}");
@@ -916,9 +902,7 @@ void overlayTimePicture(Script& s, const std::vector<RunPlot>& runs, bool torque
                                   "title {}",
                                   num(limits[i]), q(drawn.size() == 1 ? "torque limit" : "")));
     }
-    s.raw("  plot \\\n");
-    for (std::size_t i = 0; i < parts.size(); ++i)
-      s("    {}{}", parts[i], i + 1 < parts.size() ? ", \\" : "");
+    plotCommand(s, parts);
   }
   s("  unset multiplot");
   s("  unset output");

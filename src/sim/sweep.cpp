@@ -106,16 +106,6 @@ std::string csvField(const std::string& s) {
   return out + "\"";
 }
 
-std::string excerpt(std::string_view s) {
-  std::string out;
-  for (char c : s.substr(0, 40)) {
-    const auto u = static_cast<unsigned char>(c);
-    out += (u < 32 || u == 127) ? '?' : c;
-  }
-  if (s.size() > 40) out += "...";
-  return out;
-}
-
 // Emits a node keeping what YAML::Dump loses: a quoted scalar stays quoted (a quoted "3" must
 // still be rejected as a string by the scenario parser), explicit tags stay.
 void emit(YAML::Emitter& out, const YAML::Node& n) {
@@ -323,7 +313,7 @@ std::string describe(const YAML::Node& n) {
       return n.size() == 1 ? "a list of 1 item" : fmt::format("a list of {} items", n.size());
     case YAML::NodeType::Map: return "a mapping";
     case YAML::NodeType::Scalar:
-      return n.Tag() == "!" ? fmt::format("\"{}\"", excerpt(n.Scalar())) : excerpt(n.Scalar());
+      return n.Tag() == "!" ? fmt::format("\"{}\"", printableExcerpt(n.Scalar())) : printableExcerpt(n.Scalar());
     case YAML::NodeType::Undefined: break;
   }
   return "nothing";
@@ -443,7 +433,7 @@ void mergeInto(YAML::Node target, const YAML::Node& overlay) {
   for (auto it = overlay.begin(); it != overlay.end(); ++it) {
     const std::string key = it->first.Scalar();
     const std::optional<Path> path = parsePath(key);
-    if (!path) throw Error(fmt::format("'{}' is not a key path", excerpt(key)));
+    if (!path) throw Error(fmt::format("'{}' is not a key path", printableExcerpt(key)));
     const YAML::Node value = it->second;
     if (value.IsNull()) {
       removeAt(target, *path);
@@ -1306,7 +1296,7 @@ Sweep Sweep::parse(const std::string& yaml_text, const std::string& origin,
         static const std::regex safe(R"([A-Za-z0-9_.+-]{1,64})");
         if (!std::regex_match(name, safe) || name == "." || name == "..")
           r.fail(nm, path + ".name",
-                 fmt::format("\"{}\" must be 1 to 64 letters, digits or _ . + -", excerpt(name)));
+                 fmt::format("\"{}\" must be 1 to 64 letters, digits or _ . + -", printableExcerpt(name)));
         const auto& names = p.variant_names;
         if (std::find(names.begin(), names.end(), name) != names.end())
           r.fail(nm, path + ".name", fmt::format("another variant is also named '{}'", name));

@@ -44,12 +44,9 @@ fs::path tmpDir(const std::string& name) {
 
 TEST(PlotCli, DrawsEachRunAndAnOverlay) {
   const fs::path root = tmpDir("plot");
-  testing::SynthRun a, b;
+  testing::SynthRun a;
   a.name = "a";
-  b.name = "b";
-  b.obstacle_center = {0.35, -0.02};
-  b.obstacle_radius = 0.05;
-  b.bulge = 0.09;
+  const testing::SynthRun b = testing::planarAroundCircle("b");
   testing::writeSynthRun(root / "a", a);
   testing::writeSynthRun(root / "b", b);
   const Result r = cli(fmt::format("plot '{}' '{}' --overlay '{}' --label first --label second "

@@ -56,11 +56,7 @@ void expectPictures(const fs::path& dir, const std::vector<std::string>& stems) 
 }
 
 TEST(Plot, PlanarRunGetsPathAndTimePanels) {
-  testing::SynthRun s;
-  s.name = "planar_obstacle";
-  s.obstacle_center = {0.35, -0.02};
-  s.obstacle_radius = 0.05;
-  s.bulge = 0.09;
+  const testing::SynthRun s = testing::planarAroundCircle("planar_obstacle");
   const fs::path dir = testing::writeSynthRun(tmpDir("planar") / "planar_obstacle", s);
   const PlotResult r = plotRun(dir);
   EXPECT_EQ(r.pictures.size(), 4u);
@@ -81,15 +77,7 @@ TEST(Plot, PlanarRunGetsPathAndTimePanels) {
 }
 
 TEST(Plot, SpatialRunGetsA3DViewAndTwoProjections) {
-  testing::SynthRun s;
-  s.name = "sphere";
-  s.dims = 3;
-  s.start = {0.25, 0.25, 0.30};
-  s.target = {0.50, -0.10, 0.25};
-  s.obstacle_center = {0.4, 0.0, 0.25};
-  s.obstacle_radius = 0.05;
-  s.bulge = 0.07;
-  s.repulsion_range = 0.05;
+  testing::SynthRun s = testing::spatialAroundSphere("sphere");
   s.torque_limits = {14, 14, 3};
   const fs::path dir = testing::writeSynthRun(tmpDir("spatial") / "sphere", s);
   const PlotResult r = plotRun(dir);
@@ -272,13 +260,9 @@ TEST(Plot, PngOnlyOrSvgOnly) {
 }
 
 TEST(Plot, AHundredThousandRowsPlotQuickly) {
-  testing::SynthRun s;
-  s.name = "long";
+  testing::SynthRun s = testing::planarAroundCircle("long");
   s.duration = 100.0;
   s.dt = 0.001;  // 100 001 rows
-  s.obstacle_center = {0.35, -0.02};
-  s.obstacle_radius = 0.05;
-  s.bulge = 0.09;
   const fs::path dir = testing::writeSynthRun(tmpDir("long") / "long", s);
   EXPECT_EQ(scanTrajectory(dir / "trajectory.csv").rows, 100001u);
   const auto t0 = std::chrono::steady_clock::now();

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -37,6 +38,30 @@ struct SynthRun {
   double overshoot = 0.0;
   bool reached = true;
 };
+
+// The two scenes the report and plot tests draw most: planar2 around a circle, elbow3 around a
+// sphere (with the straight run they bend away from: obstacle_radius = 0, bulge = 0).
+inline SynthRun planarAroundCircle(std::string name) {
+  SynthRun s;
+  s.name = std::move(name);
+  s.obstacle_center = {0.35, -0.02};
+  s.obstacle_radius = 0.05;
+  s.bulge = 0.09;
+  return s;
+}
+
+inline SynthRun spatialAroundSphere(std::string name) {
+  SynthRun s;
+  s.name = std::move(name);
+  s.dims = 3;
+  s.start = {0.25, 0.25, 0.30};
+  s.target = {0.50, -0.10, 0.25};
+  s.obstacle_center = {0.4, 0.0, 0.25};
+  s.obstacle_radius = 0.05;
+  s.bulge = 0.07;
+  s.repulsion_range = 0.05;
+  return s;
+}
 
 namespace detail {
 

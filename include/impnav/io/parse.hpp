@@ -1,4 +1,5 @@
-// Strict number parsing for command-line values and `inspect --batch` lines.
+// Strict number parsing for command-line values and `inspect --batch` lines, and user text
+// quoted in error messages.
 //
 // Every token must be a complete finite decimal number: "1e-3" and "-0.5" pass; "", "abc",
 // "1.2.3", "nan", "inf", "0x10" and "1," fail. Nothing throws except through the wrappers that
@@ -22,5 +23,9 @@ struct ParsedList {
 
 // Splits `text` on `separator` (',' for CLI values) or on any whitespace (separator = ' ').
 ParsedList parseNumberList(std::string_view text, char separator);
+
+// User text fit for an error message: at most 40 characters (then "..."), control bytes shown
+// as '?', so that a message stays one line and never drives the terminal.
+std::string printableExcerpt(std::string_view text);
 
 }  // namespace impnav
