@@ -60,6 +60,7 @@ target_link_libraries(impnav_cli PRIVATE impnav CLI11::CLI11 fmt::fmt nlohmann_j
 # The CLI finds the bundled scenarios next to the sources when run from the build tree, and under
 # share/impnav when installed.
 target_compile_definitions(impnav_cli PRIVATE
+  IMPNAV_VERSION="${PROJECT_VERSION}"
   IMPNAV_SOURCE_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/scenarios"
   IMPNAV_INSTALL_SCENARIOS="${CMAKE_INSTALL_PREFIX}/share/impnav/scenarios")
 

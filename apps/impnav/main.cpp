@@ -1,21 +1,44 @@
 // impnav: robot-arm control with reactive collision avoidance by artificial impedance.
+#include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "commands.hpp"
 #include "impnav/core/error.hpp"
+#include "impnav/io/parse.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"impnav: robot-arm control with collision avoidance by artificial impedance"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("impnav ") + IMPNAV_VERSION);
   int status = impnav::cli::kExitOk;
   impnav::cli::addInspectCommand(app, status);
   impnav::cli::addRunCommand(app, status);
   impnav::cli::addPlotCommand(app, status);
   impnav::cli::addFiguresCommand(app, status);
   impnav::cli::addSweepCommand(app, status);
+  // CLI11 says "A subcommand is required" or "The following arguments were not expected" without
+  // naming the commands: say which word was not one and what the commands are.
+  std::vector<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    names.push_back(sub->get_name());
+  std::string commands;
+  for (const std::string& n : names) commands += (commands.empty() ? "" : ", ") + n;
+  if (argc < 2) {
+    fmt::print(stderr, "impnav: error: a command is required: one of {} (impnav --help)\n",
+               commands);
+    return impnav::cli::kExitBadInput;
+  }
+  if (const std::string first = argv[1]; !first.empty() && first[0] != '-' &&
+                                         std::find(names.begin(), names.end(), first) == names.end()) {
+    fmt::print(stderr, "impnav: error: '{}' is not a command; expected one of {} (impnav --help)\n",
+               impnav::printableExcerpt(first), commands);
+    return impnav::cli::kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

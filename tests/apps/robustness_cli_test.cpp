@@ -272,6 +272,22 @@ TEST(Robustness, MissingFileDirectoryAndHugeFileExitTwo) {
   }
 }
 
+// A wrong or missing command word is named, with the commands there are; --version answers.
+TEST(Robustness, UnknownOrMissingCommandExitsTwoNamingIt) {
+  const path dir = test::scratchDir();
+  const CliResult unknown = test::runCli({"frobnicate", "x.yaml"}, dir);
+  EXPECT_EQ(unknown.status, 2);
+  ASSERT_EQ(test::lines(unknown.err).size(), 1u) << unknown.err;
+  EXPECT_NE(unknown.err.find("'frobnicate' is not a command"), std::string::npos) << unknown.err;
+  EXPECT_NE(unknown.err.find("run, plot, figures, sweep"), std::string::npos) << unknown.err;
+  const CliResult none = test::runCli({}, dir);
+  EXPECT_EQ(none.status, 2);
+  EXPECT_NE(none.err.find("a command is required"), std::string::npos) << none.err;
+  const CliResult version = test::runCli({"--version"}, dir);
+  EXPECT_EQ(version.status, 0);
+  EXPECT_EQ(version.out.rfind("impnav ", 0), 0u) << version.out;
+}
+
 // Every file is loaded before any runs: one bad file among good ones writes nothing at all.
 TEST(Robustness, OneBadFileAmongGoodOnesWritesNothing) {
   const path dir = test::scratchDir();
