@@ -87,10 +87,14 @@ ControlOutput<N> controlStep(const Model<N>& model, const ControllerParams& p,
   Vec<N> tau_force, tau_bias;
   if (p.type == ControllerType::joint_pd) {
     out.mode = ControlMode::pd;
-    Vec<N> q_goal;
-    if (inverseKinematicsUnchecked(model, out.target, q_goal)) {
-      state.q_goal = q_goal;
-      state.has_q_goal = true;
+    // The target's joints, solved again only when the target point has changed.
+    if (!state.has_q_goal || out.target != state.q_goal_target) {
+      Vec<N> q_goal;
+      if (inverseKinematicsUnchecked(model, out.target, q_goal)) {
+        state.q_goal = q_goal;
+        state.q_goal_target = out.target;
+        state.has_q_goal = true;
+      }
     }
     const Vec<N> goal = state.has_q_goal ? state.q_goal : q;
     tau_force = jointPdTorque<N>(p.stiffness, p.damping, goal, q, qd);

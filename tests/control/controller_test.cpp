@@ -228,5 +228,29 @@ TEST(Singularity, StartAtStretchedArm) {
   EXPECT_TRUE(r.metrics.reached);
 }
 
+// The joint-space PD solves the target's joints once per target point: the goal follows a moved
+// target (same ControlState), and equals the inverse kinematics of each.
+TEST(JointPd, GoalFollowsTheTargetPoint) {
+  const Model<3> model = buildModel(elbow3Parameters());
+  ControllerParams p;
+  p.type = ControllerType::joint_pd;
+  p.stiffness = 4.0;
+  p.damping = 4.0;
+  ControlState<3> state;
+  ArmTerms<3> terms;
+  const Vec<3> q = inverseKinematics(model, Vec<3>(0.25, 0.25, 0.30)), qd = Vec<3>::Zero();
+  Target<3> target;
+  for (const Vec<3>& goal : {Vec<3>(0.50, -0.10, 0.25), Vec<3>(0.50, -0.10, 0.25),
+                             Vec<3>(0.30, 0.20, 0.40)}) {
+    target.position = goal;
+    const ControlOutput<3> out =
+        controlStep<3>(model, p, target, {}, q, qd, 0.0, 0.004, state, terms);
+    const Vec<3> q_goal = inverseKinematics(model, goal);
+    EXPECT_TRUE(state.q_goal.isApprox(q_goal, 1e-14));
+    // τ = Kp (q_goal − q) − Kv q̇ + G (gravity compensated by default).
+    EXPECT_TRUE(out.tau.isApprox(4.0 * (q_goal - q) + terms.gravity, 1e-12)) << out.tau.transpose();
+  }
+}
+
 }  // namespace
 }  // namespace impnav

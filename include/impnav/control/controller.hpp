@@ -26,7 +26,8 @@ namespace impnav {
 template <int N>
 struct ControlState {
   NavigationState<N> nav;
-  Vec<N> q_goal = Vec<N>::Zero();  // joint_pd: last valid target joints (inverse kinematics)
+  Vec<N> q_goal = Vec<N>::Zero();         // joint_pd: last valid target joints (IK) [rad]
+  Vec<N> q_goal_target = Vec<N>::Zero();  // the target point q_goal was solved for [m]
   bool has_q_goal = false;
 };
 
