@@ -1,3 +1,5 @@
+#include <string>
+
 #include <fmt/format.h>
 
 #include "impnav/core/error.hpp"
@@ -6,13 +8,17 @@
 
 namespace impnav::cli {
 
-std::function<void(const std::filesystem::path&)> defaultPlotter() {
-  return [](const std::filesystem::path& dir) {
+std::function<void(const std::filesystem::path&, const std::filesystem::path&)> defaultPlotter() {
+  return [](const std::filesystem::path& dir, const std::filesystem::path& final_dir) {
     try {
       plotRun(dir);
     } catch (const Error& e) {
       // The run's data are complete and kept; only the pictures are missing.
-      fmt::print(stderr, "impnav: warning: no pictures for {}: {}\n", dir.filename().string(), e.what());
+      // The message names the temporary folder the run is written to; name the final one.
+      std::string why = e.what();
+      for (std::size_t at; (at = why.find(dir.string())) != std::string::npos;)
+        why.replace(at, dir.string().size(), final_dir.string());
+      fmt::print(stderr, "impnav: warning: no pictures for {}: {}\n", final_dir.string(), why);
     }
   };
 }

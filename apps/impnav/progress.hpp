@@ -45,6 +45,6 @@ class ProgressLine {
 };
 
 // The pictures for a run folder: the gnuplot plotter of report/plot.hpp.
-std::function<void(const std::filesystem::path&)> defaultPlotter();
+std::function<void(const std::filesystem::path&, const std::filesystem::path&)> defaultPlotter();
 
 }  // namespace impnav::cli

@@ -29,7 +29,7 @@ RunOutcome runOne(const Scenario<N>& sc, const std::filesystem::path& out_root,
   if (ec) throw Error(fmt::format("{}: cannot create: {}", tmp_dir.string(), ec.message()));
   writeFileAtomically(tmp_dir / "trajectory.csv", trajectoryCsv(result));
   writeFileAtomically(tmp_dir / "summary.json", summaryJson(sc, result).dump(2) + "\n");
-  if (options.plots && options.plot) options.plot(tmp_dir);
+  if (options.plots && options.plot) options.plot(tmp_dir, final_dir);
   // An earlier run of that name is moved aside (one atomic rename) before the new one moves in,
   // and deleted only then: deleting it in place would leave it half-deleted if killed meanwhile.
   const fs::path old_dir = out_root / fmt::format(".{}.old-{}", sc.name, ::getpid());

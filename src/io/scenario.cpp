@@ -39,6 +39,7 @@ constexpr std::uintmax_t kMaxFileBytes = 4u << 20;      // a scenario is a few d
 constexpr double kMaxRecordEvery = 1e9;
 constexpr std::size_t kMaxNameLength = 200;
 constexpr std::size_t kMaxObstacles = 1000;
+constexpr double kMaxObstacleExtent = 1e3;              // m: |centre coordinate|, radius
 constexpr double kTargetSampleSpacing = 5e-4;           // m between checked target positions
 constexpr double kMaxTargetSamples = 2e5;
 
@@ -309,7 +310,7 @@ double number(const Reader& r, const Value& v, Domain d) {
 int integer(const Reader& r, const Value& v, int min, double max) {
   const std::optional<double> x = plainNumber(v.node);
   if (!x || *x != std::floor(*x) || *x < min || *x > max)
-    r.fail(v, fmt::format("must be an integer >= {}, got {}", min, describe(v.node)));
+    r.fail(v, fmt::format("must be an integer from {} to {:g}, got {}", min, max, describe(v.node)));
   return static_cast<int>(*x);
 }
 
@@ -589,9 +590,17 @@ std::vector<Obstacle<N>> parseObstacles(const Reader& r, const Value& v, const s
   for (const Value& item : items(v)) {
     const Map o(r, item, {"center", "radius"});
     Obstacle<N> ob;
-    ob.center = vector<N>(r, o.require("center", fmt::format("a list of {} numbers (m)", N)), robot,
-                          "numbers");
-    ob.radius = number(r, o.require("radius", "a number > 0 (m)"), Domain::positive);
+    const Value center = o.require("center", fmt::format("a list of {} numbers (m)", N));
+    ob.center = vector<N>(r, center, robot, "numbers");
+    const Value radius = o.require("radius", "a number > 0 (m)");
+    ob.radius = number(r, radius, Domain::positive);
+    // Finite is not enough: squared distances to a centre 1e200 m away overflow to infinity.
+    if (ob.center.cwiseAbs().maxCoeff() > kMaxObstacleExtent)
+      r.fail(center, fmt::format("coordinates beyond ±{:g} m are not supported (the arms reach "
+                                 "about a metre), got {}",
+                                 kMaxObstacleExtent, pointText<N>(ob.center)));
+    if (ob.radius > kMaxObstacleExtent)
+      r.fail(radius, fmt::format("must be at most {:g} m, got {:g}", kMaxObstacleExtent, ob.radius));
     out.push_back(ob);
   }
   return out;

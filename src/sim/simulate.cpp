@@ -79,10 +79,12 @@ SimResult<N> simulate(const Scenario<N>& sc, const std::function<void(double)>& 
     const double t = static_cast<double>(k) * sc.dt;
     const ControlOutput<N> out = controlStep<N>(controller_model, sc.controller, sc.target, obstacles,
                                                 state.q, state.qd, t, sc.dt, cstate, terms);
-    if (out.flags & kFlagClamped) {
+    // A non-finite torque ends the run, but the state it was computed at is still recorded
+    // (with the clamped torque 0 and the `clamped` flag), so every metric describes that state.
+    const bool clamped = (out.flags & kFlagClamped) != 0;
+    if (clamped) {
       m.status = 3;
       m.error = RunError{k, t, "the controller's torque is not finite (gains too large?)"};
-      break;
     }
     std::uint32_t flags = out.flags;
     const Vec<N> tau = clipTorque(sc.arm, out.tau);
@@ -121,9 +123,9 @@ SimResult<N> simulate(const Scenario<N>& sc, const std::function<void(double)>& 
     }
     m.path_length += (x - x_prev).norm();
     x_prev = x;
-    if (out.mode == ControlMode::navigation && k < n_steps) m.navigation_time += sc.dt;
+    if (out.mode == ControlMode::navigation && k < n_steps && !clamped) m.navigation_time += sc.dt;
 
-    if (k % every == 0 || k == n_steps) {
+    if (k % every == 0 || k == n_steps || clamped) {
       StepRecord<N> r;
       r.t = t;
       r.x = x;
@@ -138,7 +140,7 @@ SimResult<N> simulate(const Scenario<N>& sc, const std::function<void(double)>& 
       r.flags = flags;
       res.records.push_back(r);
     }
-    if (k == n_steps) break;
+    if (k == n_steps || clamped) break;
 
     // The controller's model is the plant's, so its arm terms at this state give the plant's
     // acceleration without another dynamics evaluation.

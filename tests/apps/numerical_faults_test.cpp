@@ -126,11 +126,36 @@ TEST_P(UnstableRun, ExitsThreeWithErrorAndOnlyFiniteNumbers) {
   EXPECT_NEAR(e["time"].get<double>(), static_cast<double>(step) * dt, 1e-12);
   EXPECT_NE(err[0].find(e["reason"].get<std::string>()), std::string::npos);
 
-  // Rows are the steps before the failing one (every step recorded here), all finite.
+  // Rows are the steps before the failing one (every step recorded here), all finite. When the
+  // controller's torque was what failed, the state of the failing step was still fine: its row
+  // is written too, with the clamped torque 0 and the `clamped` flag, and the summary's metrics
+  // describe it (final_error is that state's distance from the target, not a default 0).
   expectFiniteCsv(r, false);
-  EXPECT_EQ(static_cast<long>(r.rows.size()), step);
+  const bool clamped = e["reason"].get<std::string>().find("torque is not finite") !=
+                       std::string::npos;
+  EXPECT_EQ(static_cast<long>(r.rows.size()), clamped ? step + 1 : step);
   if (!r.rows.empty()) {
-    EXPECT_LT(std::strtod(r.rows.back()[r.col("t")].c_str(), nullptr), e["time"].get<double>());
+    const double t_last = std::strtod(r.rows.back()[r.col("t")].c_str(), nullptr);
+    if (clamped) {
+      EXPECT_EQ(t_last, e["time"].get<double>());
+      EXPECT_EQ(r.rowsWithFlag("clamped"), 1);
+      const int dof = r.summary["dof"].get<int>();
+      for (int j = 1; j <= dof; ++j) {
+        const std::string tau = "tau" + std::to_string(j);
+        EXPECT_EQ(std::strtod(r.rows.back()[r.col(tau)].c_str(), nullptr), 0.0) << tau;
+      }
+      double err2 = 0.0;
+      for (const std::string a : {"x", "y", "z"}) {
+        if (a == "z" && dof == 2) break;
+        const double d = std::strtod(r.rows.back()[r.col(a)].c_str(), nullptr) -
+                         std::strtod(r.rows.back()[r.col(std::string("target_") + a)].c_str(),
+                                     nullptr);
+        err2 += d * d;
+      }
+      EXPECT_NEAR(r.summary["final_error"].get<double>(), std::sqrt(err2), 1e-12);
+    } else {
+      EXPECT_LT(t_last, e["time"].get<double>());
+    }
   }
   expectFiniteSummary(r);
 }
@@ -155,6 +180,9 @@ INSTANTIATE_TEST_SUITE_P(
                  "robot: {model: elbow3}\nstart: [0.42, 0.20, 0.30]\ntarget: [0.40, -0.20, 0.27]\n"
                  "obstacles: [{center: [0.4, 0.0, 0.25], radius: 0.05}]\n"
                  "controller: {repulsion: {gain: 1e300, range: 0.05, damping: 1e300}}\n"},
+        Unstable{"planar2_gains_1e308",
+                 "robot: {model: planar2}\nstart: [0.45, 0.10]\ntarget: [0.20, 0.35]\n"
+                 "controller: {stiffness: 1e308, damping: 1e308}\n"},
         Unstable{"planar2_stiffness_1e7",
                  "robot: {model: planar2}\nstart: [0.45, 0.10]\ntarget: [0.20, 0.35]\n"
                  "controller: {stiffness: 1e7}\n"}),

@@ -151,6 +151,12 @@ const std::vector<BadInput>& badInputs() {
       {"negative_obstacle_radius", std::string(kElbow) + "obstacles: [{center: [0.4, 0, 0.25], "
                                                          "radius: -0.05}]\n",
        "obstacles[0].radius", "must be a number > 0, got -0.05"},
+      {"obstacle_centre_1e163", std::string(kElbow) + "obstacles: [{center: [0.4, 8.9e163, "
+                                                      "0.25], radius: 0.05}]\n",
+       "obstacles[0].center", "coordinates beyond ±1000 m are not supported"},
+      {"obstacle_radius_1e4", std::string(kElbow) + "obstacles: [{center: [0.4, 0, 50], "
+                                                    "radius: 1.0e4}]\n",
+       "obstacles[0].radius", "must be at most 1000 m"},
       {"zero_circle_radius", "robot: {model: elbow3}\nstart: [0.25, 0.25, 0.30]\ntarget: "
                              "{position: [0.50, -0.10, 0.25], motion: {type: circle, radius: 0, "
                              "omega: 0.3}}\n",

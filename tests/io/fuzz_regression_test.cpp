@@ -90,5 +90,25 @@ TEST(FuzzRegression, MessagesNeverEchoControlBytes) {
   }
 }
 
+TEST(FuzzRegression, ObstacleFarBeyondTheWorkspaceIsRefused) {
+  // Found by fuzz_scenario: an obstacle centre of 8.9e163 m is finite, but its squared distance
+  // from the tool overflows, so the sensor reported an infinite clearance and trajectory.csv got
+  // "inf". Coordinates and radii are now bounded (1 km) at load.
+  const std::string base = "robot: {model: planar2}\nstart: [0.45, 0.10]\ntarget: [0.20, 0.35]\n";
+  for (const std::string& obstacle : {std::string("{center: [0.3, 8.9e163], radius: 0.05}"),
+                                      std::string("{center: [-1000.5, 0], radius: 0.05}"),
+                                      std::string("{center: [5, 5], radius: 1.0e4}")}) {
+    try {
+      parseScenario(base + "obstacles:\n  - " + obstacle + "\n", "far.yaml");
+      ADD_FAILURE() << "accepted: " << obstacle;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("obstacles[0]."), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("1000 m"), std::string::npos) << e.what();
+    }
+  }
+  // A far but sane one (a wall 100 m away, 99 m in radius) still loads.
+  EXPECT_NO_THROW(parseScenario(base + "obstacles:\n  - {center: [100, 0], radius: 99}\n", "ok.yaml"));
+}
+
 }  // namespace
 }  // namespace impnav

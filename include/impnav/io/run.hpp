@@ -17,7 +17,9 @@ struct RunOptions {
   bool plots = true;                       // also draw the run's pictures
   // Draws the pictures of a run folder (trajectory.csv + summary.json already written); the CLI
   // sets it to the gnuplot plotter (report/plot.hpp). Empty: no pictures.
-  std::function<void(const std::filesystem::path&)> plot;
+  // Called with the folder the run is being written to (a hidden temporary one) and the folder it
+  // will be moved to, which is the one to name in messages.
+  std::function<void(const std::filesystem::path& dir, const std::filesystem::path& final_dir)> plot;
   std::function<void(double)> progress;    // called with the fraction done (0..1), may be empty
 };
 
