@@ -180,6 +180,10 @@ INSTANTIATE_TEST_SUITE_P(
                  "robot: {model: elbow3}\nstart: [0.42, 0.20, 0.30]\ntarget: [0.40, -0.20, 0.27]\n"
                  "obstacles: [{center: [0.4, 0.0, 0.25], radius: 0.05}]\n"
                  "controller: {repulsion: {gain: 1e300, range: 0.05, damping: 1e300}}\n"},
+        // Ko (1/d − 1/R) with R = 1e300 overflows the decoupling torque at step 0: clamped.
+        Unstable{"repulsion_range_1e300",
+                 kElbow + "obstacles: [{center: [0.4, 0.0, 0.25], radius: 0.05}]\n"
+                          "controller: {repulsion: {gain: 5000, range: 1e300}}\n"},
         Unstable{"planar2_gains_1e308",
                  "robot: {model: planar2}\nstart: [0.45, 0.10]\ntarget: [0.20, 0.35]\n"
                  "controller: {stiffness: 1e308, damping: 1e308}\n"},
