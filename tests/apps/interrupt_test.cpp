@@ -25,10 +25,11 @@ const std::string kBody = "robot: {model: elbow3}\nstart: [0.25, 0.25, 0.30]\n"
                           "obstacles: [{center: [0.4, 0.0, 0.25], radius: 0.05}]\n"
                           "controller: {repulsion: {gain: 5000, range: 0.05, damping: 10}}\n";
 
-// A run of 2000 s at dt = 1 ms: 2e6 steps, far longer than the test waits.
+// A run of 40000 s at dt = 1 ms: 4e7 steps, about 5 s of CPU even at 0.13 µs per step (release;
+// far more under the sanitizers), so far longer than the 0.5 s the tests wait.
 std::string longScenario(const std::string& name) {
   return "name: " + name + "\n" + kBody +
-         "simulation: {dt: 0.001, duration: 2000, record_every: 100}\n";
+         "simulation: {dt: 0.001, duration: 40000, record_every: 10000}\n";
 }
 
 std::string shortScenario(const std::string& name) {
