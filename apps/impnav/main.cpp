@@ -33,8 +33,9 @@ int main(int argc, char** argv) {
                commands);
     return impnav::cli::kExitBadInput;
   }
-  if (const std::string first = argv[1]; !first.empty() && first[0] != '-' &&
-                                         std::find(names.begin(), names.end(), first) == names.end()) {
+  const std::string first = argv[1];
+  if (!first.empty() && first[0] != '-' &&
+      std::find(names.begin(), names.end(), first) == names.end()) {
     fmt::print(stderr, "impnav: error: '{}' is not a command; expected one of {} (impnav --help)\n",
                impnav::printableExcerpt(first), commands);
     return impnav::cli::kExitBadInput;

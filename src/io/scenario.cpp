@@ -236,7 +236,8 @@ class Map {
         r_.fail(key.Mark(), self_.path,
                 fmt::format("a key must be a plain name, got {}", describe(key)));
       const std::string name = key.Scalar();
-      // Allowed keys are plain names, so printableExcerpt() only changes keys that are reported unknown.
+      // Allowed keys are plain names, so printableExcerpt() only changes keys that are reported
+      // unknown.
       const std::string path = childPath(self_.path, printableExcerpt(name));
       // Unknown first: then at most one entry per allowed key is kept, and the duplicate scan
       // stays short whatever the file holds.
