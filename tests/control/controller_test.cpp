@@ -151,6 +151,42 @@ TEST(Sensor, ClosestObstacleAndTies) {
   EXPECT_FALSE(senseClosest<3>(std::span<const Obstacle<3>>(), Vec<3>::Zero()).valid);
 }
 
+// The repulsion law is bounded (Ko R² at the surface), so it keeps the tool out only if it can
+// balance the attraction. With the target straight behind a sphere, on the line the tool stops
+// where K (ρ + s) = Ko (R − ρ)² (ρ: clearance, s: distance from the near surface point to the
+// target), which has a root ρ* ≥ 0 iff Ko R² ≥ K s. Checked at three obstacle positions: with
+// Ko R² = 3 K s the closest approach is ρ* less a small dynamic overshoot (the approach is damped,
+// Bo = 10; measured 2–8 %), never inside; with Ko R² = K s / 2 there is no equilibrium outside and
+// the tool goes in. (Off the line the stop is a saddle: the tool later slides round the sphere.)
+TEST(Repulsion, StaticBalancePredictsClosestApproach) {
+  const Vec<3> start(0.25, 0.25, 0.30), goal(0.50, -0.10, 0.25);
+  const double L = (goal - start).norm(), radius = 0.05, R = 0.05, K = 4.0;
+  for (double frac : {0.35, 0.5, 0.65}) {
+    for (double ratio : {3.0, 0.5}) {
+      Scenario<3> sc = makeScenario<3>(elbow3Parameters(), start, goal);
+      sc.obstacles = {{start + frac * (goal - start), radius}};
+      const double s = (1.0 - frac) * L + radius;
+      const double Ko = ratio * K * s / (R * R);
+      sc.controller.repulsion = {true, Ko, R, 10.0};
+      sc.dt = 0.002;
+      sc.duration = 8.0;
+      const SimResult<3> r = simulate(sc);
+      ASSERT_EQ(r.metrics.status, 0);
+      ASSERT_TRUE(r.metrics.min_clearance.has_value());
+      const double clearance = *r.metrics.min_clearance;
+      if (ratio > 1.0) {
+        // Ko ρ² − (2 Ko R + K) ρ + Ko R² − K s = 0, the root below R.
+        const double b = 2.0 * Ko * R + K;
+        const double rho = (b - std::sqrt(b * b - 4.0 * Ko * (Ko * R * R - K * s))) / (2.0 * Ko);
+        EXPECT_GT(clearance, 0.85 * rho) << "frac " << frac;
+        EXPECT_LE(clearance, rho * (1.0 + 1e-6)) << "frac " << frac;
+      } else {
+        EXPECT_LT(clearance, 0.0) << "frac " << frac << ": no equilibrium outside, yet it stayed out";
+      }
+    }
+  }
+}
+
 TEST(Rescaling, KeepsDirectionAndLimits) {
   const Vec<3> tau0(1.0, 5.0, -2.0), a(4.0, 20.0, 10.0), lim(3.0, 14.0, 14.0);
   const RescaleResult<3> r = rescaleTorque<3>(tau0, a, lim);

@@ -549,6 +549,22 @@ TEST(Sweep, LoadReadsAFileAndABaseFileNextToIt) {
   }
 }
 
+// The bundled SPECs (scenarios/bench/) load and plan the runs they document (running them takes
+// seconds each; docs/performance.md and docs/schemes.md hold their results).
+TEST(Sweep, BundledSpecsLoad) {
+  const fs::path dir = fs::path(IMPNAV_SOURCE_DIR) / "scenarios" / "bench";
+  const std::vector<std::pair<std::string, std::size_t>> expected = {
+      {"clutter-elbow3.yaml", 4000}, {"clutter-planar2.yaml", 4000},
+      {"gain-study-elbow3.yaml", 4000}};
+  for (const auto& [file, runs] : expected) {
+    const Sweep s = Sweep::load(dir / file);
+    EXPECT_EQ(s.runCount(), runs) << file;
+  }
+  std::size_t n = 0;
+  for (const auto& e : fs::directory_iterator(dir)) n += e.path().extension() == ".yaml";
+  EXPECT_EQ(n, expected.size()) << "a bundled SPEC without a test";
+}
+
 // A run's scenario text, as the sweep writes it, is the base file's scenario: every example
 // (every key of the format, block and flow style, quoted text, nulls) survives the round trip.
 TEST(Sweep, ARunOfABaseFileIsThatFilesScenario) {
