@@ -26,8 +26,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> names;
   for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
     names.push_back(sub->get_name());
-  std::string commands;
-  for (const std::string& n : names) commands += (commands.empty() ? "" : ", ") + n;
+  const std::string commands = fmt::format("{}", fmt::join(names, ", "));
   if (argc < 2) {
     fmt::print(stderr, "impnav: error: a command is required: one of {} (impnav --help)\n",
                commands);

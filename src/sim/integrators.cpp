@@ -65,25 +65,19 @@ Vec<N> step(ForwardDynamics fd, const Model<N>& model, PlantState<N>& s, const V
 template <int N>
 Vec<N> integrate(const Model<N>& model, PlantState<N>& s, const Vec<N>& tau, double dt,
                  Integrator integrator) {
-  return step<N>([](const Model<N>& m, const Vec<N>& q, const Vec<N>& qd, const Vec<N>& t) {
-    return forwardDynamicsFast(m, q, qd, t);
-  }, model, s, tau, dt, integrator);
+  return step<N>(&forwardDynamicsFast<N>, model, s, tau, dt, integrator);
 }
 
 template <int N>
 Vec<N> integrateFrom(const Model<N>& model, PlantState<N>& s, const Vec<N>& tau, const Vec<N>& qdd0,
                      double dt, Integrator integrator) {
-  return step<N>([](const Model<N>& m, const Vec<N>& q, const Vec<N>& qd, const Vec<N>& t) {
-    return forwardDynamicsFast(m, q, qd, t);
-  }, model, s, tau, dt, integrator, &qdd0);
+  return step<N>(&forwardDynamicsFast<N>, model, s, tau, dt, integrator, &qdd0);
 }
 
 template <int N>
 Vec<N> integrateGeneric(const Model<N>& model, PlantState<N>& s, const Vec<N>& tau, double dt,
                         Integrator integrator) {
-  return step<N>([](const Model<N>& m, const Vec<N>& q, const Vec<N>& qd, const Vec<N>& t) {
-    return forwardDynamics(m, q, qd, t);
-  }, model, s, tau, dt, integrator);
+  return step<N>(&forwardDynamics<N>, model, s, tau, dt, integrator);
 }
 
 template Vec<2> integrate(const Model<2>&, PlantState<2>&, const Vec<2>&, double, Integrator);

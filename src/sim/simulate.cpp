@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "impnav/control/controller.hpp"
-#include "impnav/model/dynamics.hpp"
+#include "impnav/model/arm_terms.hpp"
 #include "impnav/sim/integrators.hpp"
 
 namespace impnav {

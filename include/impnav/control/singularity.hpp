@@ -58,11 +58,10 @@ struct DampedInverse {
       const double r = sigma_min / p.threshold;
       lambda2 = p.max_damping * p.max_damping * (1.0 - r * r);
     }
-    if (lambda2 > 0.0) {
+    if (lambda2 > 0.0)
       inverse = J.transpose() * (JJt + lambda2 * Mat<N>::Identity()).llt().solve(Mat<N>::Identity());
-    } else {
-      inverse = J.partialPivLu().inverse();
-    }
+    else
+      inverse = J.inverse();  // σmin ≥ ε: as regular as in the cheap branch
   }
 
   bool damped() const { return lambda2 > 0.0; }
