@@ -1,11 +1,5 @@
 #include "impnav/io/outputs.hpp"
 
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-
 #include <fmt/format.h>
 
 #include "impnav/core/error.hpp"
@@ -158,25 +152,6 @@ nlohmann::ordered_json summaryJson(const Scenario<N>& sc, const SimResult<N>& re
   for (int b = 0; b < kFlagCount; ++b) fc[flagName(b)] = m.flag_steps[b];
   j["flags_count"] = fc;
   return j;
-}
-
-void writeFileAtomically(const std::filesystem::path& file, const std::string& text) {
-  const std::filesystem::path tmp =
-      file.parent_path() / fmt::format(".{}.tmp-{}", file.filename().string(), ::getpid());
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw Error(fmt::format("{}: cannot write: {}", tmp.string(), std::strerror(errno)));
-  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  const bool closed = std::fclose(f) == 0;
-  if (!ok || !closed) {
-    std::remove(tmp.c_str());
-    throw Error(fmt::format("{}: write failed: {}", file.string(), std::strerror(errno)));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw Error(fmt::format("{}: cannot rename into place: {}", file.string(), ec.message()));
-  }
 }
 
 template std::string trajectoryCsv(const SimResult<2>&);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -13,8 +14,10 @@ namespace {
 
 bool finite(const Vec3& v) { return v.allFinite(); }
 
-void require(bool ok, const std::string& what) {
-  if (!ok) throw Error(what);
+// `key`: the ArmParameters field at fault, as a scenario's robot block spells it
+// ("links[1].length"), carried as data (Error::key()) for loaders to place the message.
+void require(bool ok, const std::string& what, std::string key) {
+  if (!ok) throw Error(what, ErrorSite{"", std::move(key), what, 0});
 }
 
 Mat3 rotX(double a) {
@@ -33,28 +36,37 @@ void checkParameters(const ArmParameters<N>& p) {
     const bool needs_length = !(p.kind == ArmKind::elbow3 && i == 0);
     if (needs_length)
       require(std::isfinite(l.length) && l.length > 0.0,
-              fmt::format("{} length must be a finite number > 0 m, got {}", link, l.length));
+              fmt::format("{} length must be a finite number > 0 m, got {}", link, l.length),
+              fmt::format("links[{}].length", i));
     require(std::isfinite(l.mass) && l.mass > 0.0,
-            fmt::format("{} mass must be a finite number > 0 kg, got {}", link, l.mass));
-    require(std::isfinite(l.com), fmt::format("{} centre of mass must be finite, got {}", link, l.com));
+            fmt::format("{} mass must be a finite number > 0 kg, got {}", link, l.mass),
+            fmt::format("links[{}].mass", i));
+    require(std::isfinite(l.com), fmt::format("{} centre of mass must be finite, got {}", link, l.com),
+            fmt::format("links[{}].com", i));
     require(finite(l.inertia) && (l.inertia.array() >= 0.0).all(),
             fmt::format("{} inertia must be finite and >= 0 kg m^2, got [{}, {}, {}]", link,
-                        l.inertia.x(), l.inertia.y(), l.inertia.z()));
+                        l.inertia.x(), l.inertia.y(), l.inertia.z()),
+            fmt::format("links[{}].inertia", i));
     require(std::isfinite(p.q_min[i]) && std::isfinite(p.q_max[i]) && p.q_min[i] < p.q_max[i],
             fmt::format("joint {} limits must be finite with min < max, got [{}, {}]", i + 1,
-                        p.q_min[i], p.q_max[i]));
+                        p.q_min[i], p.q_max[i]),
+            fmt::format("joint_limits[{}]", i));
     require(!std::isnan(p.tau_max[i]) && p.tau_max[i] > 0.0,
-            fmt::format("joint {} torque limit must be > 0 N m, got {}", i + 1, p.tau_max[i]));
+            fmt::format("joint {} torque limit must be > 0 N m, got {}", i + 1, p.tau_max[i]),
+            fmt::format("torque_limits[{}]", i));
     require(std::isfinite(p.viscous[i]) && p.viscous[i] >= 0.0,
-            fmt::format("joint {} viscous friction must be finite and >= 0, got {}", i + 1, p.viscous[i]));
+            fmt::format("joint {} viscous friction must be finite and >= 0, got {}", i + 1, p.viscous[i]),
+            "friction.viscous");
     require(std::isfinite(p.coulomb[i]) && p.coulomb[i] >= 0.0,
-            fmt::format("joint {} Coulomb friction must be finite and >= 0, got {}", i + 1, p.coulomb[i]));
+            fmt::format("joint {} Coulomb friction must be finite and >= 0, got {}", i + 1, p.coulomb[i]),
+            "friction.coulomb");
   }
   require(std::isfinite(p.base_height) && p.base_height >= 0.0,
-          fmt::format("base height L1 must be finite and >= 0 m, got {}", p.base_height));
-  require(finite(p.gravity), "gravity must be finite");
+          fmt::format("base height L1 must be finite and >= 0 m, got {}", p.base_height),
+          "base_height");
+  require(finite(p.gravity), "gravity must be finite", "gravity");
   require(std::isfinite(p.payload) && p.payload >= 0.0,
-          fmt::format("payload must be finite and >= 0 kg, got {}", p.payload));
+          fmt::format("payload must be finite and >= 0 kg, got {}", p.payload), "payload");
 }
 
 template <int N>

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "impnav/core/error.hpp"
+#include "impnav/io/summary_reader.hpp"
 
 namespace impnav {
 
@@ -227,23 +228,14 @@ SummarySet::SummarySet(SummarySet&&) noexcept = default;
 SummarySet& SummarySet::operator=(SummarySet&&) noexcept = default;
 
 void SummarySet::load(const std::string& run, const std::filesystem::path& run_dir) {
-  const std::filesystem::path file = run_dir / "summary.json";
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return;
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  add(run, text, file.string());
+  std::optional<json> j = readSummary(run_dir);
+  if (!j) return;
+  impl_->runs[run] = {std::move(*j), (run_dir / "summary.json").string()};
 }
 
 void SummarySet::add(const std::string& run, const std::string& json_text,
                      const std::string& origin) {
-  json j;
-  try {
-    j = json::parse(json_text);
-  } catch (const json::exception& e) {
-    throw Error(fmt::format("{}: not valid JSON: {}", origin, e.what()));
-  }
-  if (!j.is_object()) throw Error(fmt::format("{}: expected a JSON object", origin));
-  impl_->runs[run] = {std::move(j), origin};
+  impl_->runs[run] = {parseSummary(json_text, origin), origin};
 }
 
 bool SummarySet::contains(const std::string& run) const { return impl_->runs.count(run) > 0; }

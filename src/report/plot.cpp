@@ -14,6 +14,8 @@
 #include <nlohmann/json.hpp>
 
 #include "impnav/core/error.hpp"
+#include "impnav/io/atomic_file.hpp"
+#include "impnav/io/summary_reader.hpp"
 #include "impnav/report/trajectory.hpp"
 
 namespace impnav {
@@ -95,17 +97,10 @@ RunMeta readMeta(const fs::path& run_dir) {
   m.name = run_dir.filename().string();
   if (m.name.empty() || m.name == ".") m.name = fs::absolute(run_dir).lexically_normal()
                                                     .parent_path().filename().string();
-  const fs::path file = run_dir / "summary.json";
-  const std::string where = file.string();
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return m;  // pictures from the CSV alone
-  json s;
-  try {
-    s = json::parse(in);
-  } catch (const json::exception& e) {
-    throw Error(fmt::format("{}: not valid JSON: {}", where, e.what()));
-  }
-  if (!s.is_object()) throw Error(fmt::format("{}: expected a JSON object", where));
+  const std::string where = (run_dir / "summary.json").string();
+  const std::optional<json> summary = readSummary(run_dir);
+  if (!summary) return m;  // pictures from the CSV alone
+  const json& s = *summary;
   m.has_summary = true;
   if (auto it = s.find("scenario"); it != s.end() && it->is_string()) m.name = it->get<std::string>();
   if (auto it = s.find("obstacles"); it != s.end() && !it->is_null()) {
@@ -917,22 +912,9 @@ std::string formatsOf(const PlotOptions& o) {
   throw Error("plot options: neither png nor svg pictures asked for");
 }
 
-void writeText(const fs::path& file, const std::string& text) {
-  const fs::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(fmt::format("{}: cannot be written", file.string()));
-    out << text;
-    if (!out) throw Error(fmt::format("{}: write failed", file.string()));
-  }
-  std::error_code ec;
-  fs::rename(tmp, file, ec);
-  if (ec) throw Error(fmt::format("{}: cannot be written: {}", file.string(), ec.message()));
-}
-
 PlotResult finish(const fs::path& script, const fs::path& dir, const std::string& script_text,
                   const std::vector<std::string>& stems, const PlotOptions& options) {
-  writeText(script, script_text);
+  writeFileAtomically(script, script_text);
   PlotResult result;
   result.script = script;
   result.warnings = runGnuplot(script.filename(), dir, options);

@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "impnav/core/error.hpp"
+#include "impnav/io/atomic_file.hpp"
+#include "impnav/io/summary_reader.hpp"
 
 namespace impnav {
 namespace {
@@ -101,16 +103,10 @@ RunInfo readRun(const std::string& name, const fs::path& runs_root) {
   RunInfo r;
   r.name = name;
   r.dir = runs_root / name;
-  std::ifstream in(r.dir / "summary.json", std::ios::binary);
-  if (!in) return r;
-  try {
-    r.summary = json::parse(in);
-  } catch (const json::exception& e) {
-    throw Error(fmt::format("{}: not valid JSON: {}", (r.dir / "summary.json").string(),
-                            e.what()));
-  }
-  r.has_summary = r.summary.is_object();
-  if (!r.has_summary) return r;
+  std::optional<json> summary = readSummary(r.dir);
+  if (!summary) return r;
+  r.summary = std::move(*summary);
+  r.has_summary = true;
   if (auto d = num(r.summary, "dof")) r.dims = static_cast<int>(*d);
   else if (nonEmpty(r.dir / "path_xy.png")) r.dims = 3;
   if (auto it = r.summary.find("error"); it != r.summary.end() && !it->is_null()) {
@@ -437,16 +433,7 @@ ReportSummary writeReport(const Manifest& manifest, const fs::path& runs_root,
           "re-draw one with <code>impnav plot RUN_DIR</code> or edit the gnuplot script next to "
           "it.</p>\n</footer>\n</body>\n</html>\n";
 
-  const fs::path tmp = out_dir / "index.html.tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(fmt::format("{}: cannot be written", summary.index.string()));
-    out << page;
-    if (!out) throw Error(fmt::format("{}: write failed", summary.index.string()));
-  }
-  fs::rename(tmp, summary.index, ec);
-  if (ec) throw Error(fmt::format("{}: cannot be written: {}", summary.index.string(),
-                                  ec.message()));
+  writeFileAtomically(summary.index, page);
   return summary;
 }
 

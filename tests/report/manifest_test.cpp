@@ -115,7 +115,7 @@ std::string figure(const std::string& extra_keys, const std::string& checks = ""
 }
 
 TEST(Manifest, RejectsMalformedEntriesWithFileEntryAndKey) {
-  expectRejected("figures: [", "bad.yaml: not valid YAML");
+  expectRejected("figures: [", "bad.yaml: malformed YAML");
   expectRejected("[1, 2]", "bad.yaml: expected a mapping with 'figures'");
   expectRejected("figure: []", "bad.yaml: figure: unknown key");
   expectRejected(figure("    colour: red\n"), "bad.yaml: figures[0] (f): colour: unknown key");
@@ -132,7 +132,7 @@ TEST(Manifest, RejectsMalformedEntriesWithFileEntryAndKey) {
                  "runs[0]: '../x' is not a scenario name");
   expectRejected("figures:\n  - {id: f, figures: '1', title: t, claim: c, runs: [r], "
                  "overlay: true}\n", "overlay: an overlay needs at least two runs");
-  expectRejected(figure("    overlay: yes please\n"), "overlay: expected true or false");
+  expectRejected(figure("    overlay: yes please\n"), "overlay: must be true or false");
   expectRejected(figure("", "      - {metric: reached, op: '==', value: true}\n"),
                  "checks[0]: run: missing (the figure has several runs");
   expectRejected(figure("", "      - {run: r3, metric: reached, op: '==', value: true}\n"),
