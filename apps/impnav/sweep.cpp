@@ -12,7 +12,7 @@
 
 #include "commands.hpp"
 #include "impnav/core/error.hpp"
-#include "impnav/sim/sweep.hpp"
+#include "impnav/sweep/sweep.hpp"
 #include "progress.hpp"
 
 namespace impnav::cli {

@@ -8,6 +8,12 @@
 // their results do not depend on the number of threads or on the order in which they finish.
 //
 // Errors in the SPEC throw impnav::Error("<file>: <key>: <reason> (line L)").
+//
+// The sweep layer sits above io (it reads YAML and builds scenarios with the scenario loader) and
+// sim; nothing below includes it. Its parts, each in a file of its own under src/sweep/: the SPEC
+// (spec.cpp, samples.cpp, spec_reader.cpp), the scenes (scenes.cpp), the plan of the runs
+// (plan.cpp, key_path.cpp, yaml_text.cpp), execution (execution.cpp, parallel.hpp), statistics
+// (statistics.cpp) and the output files (outputs.cpp).
 #pragma once
 
 #include <cstddef>
@@ -20,7 +26,7 @@
 #include <string>
 #include <vector>
 
-#include "impnav/sim/simulate.hpp"
+#include "impnav/sweep/statistics.hpp"
 
 namespace impnav {
 
@@ -43,41 +49,6 @@ struct SweepScene {
   std::vector<Ball> obstacles;
   int attempts = 1;                    // how many draws it took to get a valid scene
 };
-
-// What one run gave.
-struct SweepOutcome {
-  int status = 0;             // 0 ran to its end, 2 invalid scenario (not run), 3 blew up
-  std::string error;          // the reason for status 2 or 3, "" otherwise
-  RunMetrics metrics;         // runs with status 0 or 3
-  bool stuck = false;         // not reached, and still over the last `stuck.window` seconds
-  int obstacles = 0;          // obstacles in the run's scenario
-  std::vector<double> start, target;  // the run's start tool point and initial target [m]
-};
-
-// Classification of an outcome (docs/sweeps.md, "Rates"). Invalid runs (status 2) are none.
-bool sweepCollided(const SweepOutcome& o);  // min_clearance < 0: the tool entered an obstacle
-bool sweepSucceeded(const SweepOutcome& o); // ran to its end, reached, never collided
-bool sweepTrapped(const SweepOutcome& o);   // trap_detected, or stuck without reaching
-bool sweepTimedOut(const SweepOutcome& o);  // ran to its end, not reached, not stuck
-
-// Rates over the valid runs (status 0 or 3); nullopt when there is none.
-struct SweepStats {
-  long runs = 0;              // all runs, invalid ones included
-  long valid = 0;             // status 0 or 3
-  long invalid = 0;           // status 2
-  long failed = 0;            // status 3 (blew up)
-  long succeeded = 0, collided = 0, trapped = 0, trap_detected = 0, stuck = 0, reached = 0,
-       timed_out = 0;
-  std::optional<double> success_rate, collision_rate, trap_rate, trap_detected_rate, stuck_rate,
-      reached_rate, timeout_rate, failure_rate;
-  std::optional<double> mean_time_to_reach;     // over the runs that reached [s]
-  std::optional<double> mean_time_to_success;   // over the successful runs [s]
-  std::optional<double> mean_min_clearance;     // over valid runs with obstacles [m]
-  long steps = 0;             // simulated steps, all runs
-  double run_seconds = 0.0;   // sum of the runs' simulate() wall times [s]
-};
-
-SweepStats computeSweepStats(std::span<const SweepOutcome> outcomes);
 
 // When a run that did not reach counts as stuck.
 struct StuckCriterion {
@@ -138,8 +109,9 @@ class Sweep {
   // Writes runs.csv, aggregate.json (and scenes.json with `scenes:`) into `dir`, each atomically.
   void write(const SweepResult& result, const std::filesystem::path& dir) const;
 
+  struct Impl;  // the plan; opaque here (src/sweep/plan.hpp)
+
  private:
-  struct Impl;
   explicit Sweep(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };

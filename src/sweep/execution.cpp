@@ -1,0 +1,156 @@
+// Running a sweep's runs (Sweep::run): each run's scenario built, parsed like a file and
+// simulated, on threads() threads; a run's outcome is a pure function of its scenario.
+#include <time.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "impnav/core/error.hpp"
+#include "impnav/io/outputs.hpp"
+#include "parallel.hpp"
+#include "plan.hpp"
+#include "spec_reader.hpp"
+#include "yaml_text.hpp"
+
+namespace impnav {
+namespace {
+
+using sweep_detail::armOf;
+using sweep_detail::dumpYaml;
+using sweep_detail::stripScenarioMessage;
+using sweep_detail::toStd;
+
+constexpr int kStuckSamples = 40;  // records per stuck window (sweeps without --keep-runs)
+
+double processCpuSeconds() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// The steps the stuck test looks at: every `stride`-th and the last. Without --keep-runs exactly
+// these are recorded; with it (every step recorded) the test sees the same ones, so runs.csv does
+// not depend on --keep-runs.
+int stuckStride(const StuckCriterion& c, double dt) {
+  return static_cast<int>(std::clamp(std::floor(c.window / kStuckSamples / dt), 1.0, 1e9));
+}
+
+template <int N>
+bool stuckAtEnd(const std::vector<StepRecord<N>>& records, const StuckCriterion& c, double dt) {
+  if (records.empty()) return false;
+  const StepRecord<N>& last = records.back();
+  if (last.t < c.window) return false;
+  const long stride = stuckStride(c, dt);
+  for (auto it = records.rbegin(); it != records.rend() && it->t >= last.t - c.window - 1e-12;
+       ++it) {
+    if (it != records.rbegin() && std::lround(it->t / dt) % stride != 0) continue;
+    if ((it->x - last.x).norm() > c.distance) return false;
+  }
+  return true;
+}
+
+template <int N>
+void runOne(const Scenario<N>& given, const StuckCriterion& stuck,
+            const std::optional<std::filesystem::path>& keep, SweepOutcome& out) {
+  Scenario<N> sc = given;
+  if (!keep) sc.record_every = stuckStride(stuck, sc.dt);
+  SimResult<N> result = simulate(sc);
+  out.metrics = result.metrics;
+  out.status = result.metrics.status;
+  if (result.metrics.error)
+    out.error = fmt::format("step {}, t = {} s: {}", result.metrics.error->step,
+                            result.metrics.error->time, result.metrics.error->reason);
+  out.stuck =
+      out.status == 0 && !out.metrics.reached && stuckAtEnd<N>(result.records, stuck, sc.dt);
+  out.obstacles = static_cast<int>(sc.obstacles.size());
+  out.start = toStd<N>(sc.start_x);
+  out.target = toStd<N>(sc.target.position);
+  if (keep) {
+    const std::filesystem::path dir = *keep / sc.name;
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw Error(fmt::format("{}: cannot create: {}", dir.string(), ec.message()));
+    writeFileAtomically(dir / "trajectory.csv", trajectoryCsv(result));
+    writeFileAtomically(dir / "summary.json", summaryJson(sc, result).dump(2) + "\n");
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// What each worker thread keeps: its own trees (yaml-cpp nodes are not shared across threads).
+struct RunContext {
+  YAML::Node base;
+  std::vector<YAML::Node> overlays;
+};
+
+// Builds, parses and simulates run `i` into `out`.
+void runAt(const Sweep::Impl& p, RunContext& ctx, std::size_t i, SweepOutcome& out) {
+  const std::string origin = p.runOrigin(i);
+  std::optional<AnyScenario> sc;
+  try {
+    sc = parseScenario(dumpYaml(p.build(ctx.base, ctx.overlays, i)), origin);
+    if (armOf(*sc).dof != p.dof)
+      throw Error("robot.model: a sweep runs one arm; this run's is another");
+  } catch (const Error& e) {
+    out.status = 2;
+    out.error = stripScenarioMessage(e.what(), origin);
+    return;
+  } catch (const YAML::Exception& e) {
+    out.status = 2;
+    out.error = fmt::format("cannot build the scenario: {}", e.what());
+    return;
+  }
+  try {
+    sweep_detail::visitScenario(*sc, [&](const auto& s, auto dof) {
+      runOne<decltype(dof)::value>(s, p.stuck, p.keep_runs_dir, out);
+    });
+  } catch (const Error&) {
+    throw;  // writing a kept run failed: the sweep cannot do what was asked
+  } catch (const std::exception& e) {
+    out.status = 3;
+    out.error = fmt::format("the run failed: {}", e.what());
+  }
+}
+
+}  // namespace
+
+SweepResult Sweep::run(const std::function<void(std::size_t, std::size_t)>& progress) const {
+  const Impl& p = *impl_;
+  SweepResult res;
+  res.threads = p.threads;
+  res.outcomes.resize(p.runs());
+  const std::size_t per_variant = p.G() * p.R() * p.S();
+  const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = processCpuSeconds();
+  std::size_t finished = 0;
+  for (std::size_t v = 0; v < p.V(); ++v) {  // one phase per variant, timed on its own
+    const auto tv = std::chrono::steady_clock::now();
+    const double cv = processCpuSeconds();
+    const std::size_t begin = v * per_variant;
+    sweep_detail::parallelFor(
+        begin, begin + per_variant, p.threads,
+        [&] { return RunContext{YAML::Load(p.base_yaml), p.loadOverlays()}; },
+        [&](RunContext& ctx, std::size_t i) { runAt(p, ctx, i, res.outcomes[i]); },
+        [&](std::size_t done) {
+          if (progress) progress(finished + done, p.runs());
+        });
+    finished += per_variant;
+    res.variant_wall_s.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - tv).count());
+    res.variant_cpu_s.push_back(processCpuSeconds() - cv);
+  }
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  res.cpu_s = processCpuSeconds() - c0;
+  return res;
+}
+
+}  // namespace impnav

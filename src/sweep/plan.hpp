@@ -1,0 +1,128 @@
+// The plan of a sweep (Sweep::Impl): everything Sweep::parse decided, from which each run's
+// scenario is built. A run is (variant, grid point, sample, scene), numbered with the variant
+// slowest and the scene fastest; its scenario is the base's YAML tree with the scene's, the
+// sample's and the grid point's edits applied and the variant's overlay merged on top.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <type_traits>
+#include <variant>
+#include <vector>
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include "impnav/io/scenario.hpp"
+#include "impnav/sweep/sweep.hpp"
+#include "key_path.hpp"
+
+namespace impnav::sweep_detail {
+
+inline constexpr double kMaxRuns = 1e7;
+
+template <class S>
+struct ScenarioDof;
+template <int N>
+struct ScenarioDof<Scenario<N>> {
+  static constexpr int value = N;
+};
+
+// The one place that turns a scenario of either arm into its number of joints: calls
+// `f(scenario, std::integral_constant<int, N>{})`.
+template <class F>
+decltype(auto) visitScenario(const AnyScenario& s, F&& f) {
+  return std::visit(
+      [&](const auto& x) -> decltype(auto) {
+        constexpr int N = ScenarioDof<std::decay_t<decltype(x)>>::value;
+        return f(x, std::integral_constant<int, N>{});
+      },
+      s);
+}
+
+// Which arm a scenario runs (a sweep runs one).
+struct ArmOf {
+  std::string name;
+  int dof = 0;
+  bool operator==(const ArmOf&) const = default;
+};
+ArmOf armOf(const AnyScenario& s);
+
+template <int N>
+std::vector<double> toStd(const Vec<N>& v) {
+  return std::vector<double>(v.data(), v.data() + N);
+}
+
+// One column group of runs.csv for a swept key: its names and how a value splits into cells.
+struct Columns {
+  std::vector<std::string> names;
+  bool components = false;  // a list of scalars, one cell each
+};
+Columns columnsFor(const std::string& key, const std::vector<YAML::Node>& values);
+void appendCells(const Columns& c, const YAML::Node& v, std::vector<std::string>& cells);
+
+}  // namespace impnav::sweep_detail
+
+namespace impnav {
+
+struct Sweep::Impl {
+  std::string origin, name, description;
+  std::uint64_t seed = 0;
+  int threads = 1;
+  std::optional<std::filesystem::path> keep_runs_dir;
+
+  std::string base_yaml;
+  int dof = 3;
+  bool target_is_map = false;
+
+  std::vector<std::string> variant_names;
+  std::vector<std::string> variant_yaml;   // overlays
+  std::vector<std::vector<sweep_detail::Edit>> grid_edits, sample_edits, scene_edits;
+  std::vector<std::vector<std::string>> grid_cells, sample_cells;
+  std::vector<std::string> columns;
+  bool has_grid = false, has_random = false, has_scenes = false;
+  std::vector<SweepScene> scenes;
+  double margin = 0.0;
+  StuckCriterion stuck;
+  double plan_s = 0.0;
+
+  std::size_t G() const { return grid_edits.size(); }
+  std::size_t R() const { return sample_edits.size(); }
+  std::size_t S() const { return std::max<std::size_t>(scene_edits.size(), 1); }
+  std::size_t V() const { return variant_names.size(); }
+  std::size_t runs() const { return V() * G() * R() * S(); }
+
+  struct Index {
+    std::size_t v, g, r, s;
+  };
+  Index split(std::size_t run) const {
+    Index ix;
+    ix.s = run % S();
+    run /= S();
+    ix.r = run % R();
+    run /= R();
+    ix.g = run % G();
+    ix.v = run / G();
+    return ix;
+  }
+
+  std::string runName(std::size_t run) const;    // run000042-<variant>
+  std::string runOrigin(std::size_t run) const;  // "<spec>: run 42 (run000042-<variant>)"
+
+  // The run's scenario tree: base, scene, sample, grid point, variant, name.
+  YAML::Node build(const YAML::Node& base, const std::vector<YAML::Node>& overlays,
+                   std::size_t run) const;
+  std::vector<YAML::Node> loadOverlays() const;
+  std::vector<std::string> parameterValues(std::size_t run) const;
+
+  // runs.csv (outputs.cpp): the header line, and one run's row.
+  std::string runsCsvHeader() const;
+  void appendRunsCsvRow(fmt::memory_buffer& buf, std::size_t run, const SweepOutcome& o) const;
+};
+
+
+}  // namespace impnav

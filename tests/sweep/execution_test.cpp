@@ -1,0 +1,114 @@
+// Running a sweep (src/sweep/execution.cpp).
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include "sweep/sweep_test_support.hpp"
+
+namespace impnav {
+namespace {
+
+using namespace test;
+namespace fs = std::filesystem;
+
+TEST(Sweep, RunsCsvIsIdenticalForOneAndTwoThreadsAndForTheSameSeed) {
+  const std::string one = csvOf(kSmall, 1);
+  {
+    SweepOptions o;
+    o.threads = 2;
+    const Sweep s = Sweep::parse(kSmall, "small.yaml", o);
+    std::size_t last = 0, calls = 0;
+    const SweepResult r = s.run([&](std::size_t done, std::size_t total) {
+      EXPECT_EQ(total, 20u);
+      EXPECT_GE(done, last);
+      last = done;
+      ++calls;
+    });
+    EXPECT_EQ(last, 20u);
+    EXPECT_GE(calls, 2u);
+    EXPECT_EQ(s.runsCsv(r), one);
+  }
+  const std::string two = csvOf(kSmall, 2);
+  const std::string again = csvOf(kSmall, 2);
+  EXPECT_EQ(one, two);
+  EXPECT_EQ(two, again);
+  EXPECT_EQ(parseCsv(one).size(), 1u + 2u * 2u * 5u);
+  // A different seed gives other scenes and gains.
+  EXPECT_NE(one, csvOf(kSmall, 2, 12));
+  // --seed equal to the SPEC's seed is the same sweep.
+  EXPECT_EQ(one, csvOf(kSmall, 2, 11));
+}
+
+// planar2 in front of two touching circles (thesis Fig. 4.3.2): repulsion alone stalls there
+// (stuck); with the Coastal Navigation Scheme the trap detector fires.
+TEST(Sweep, RepulsionAloneIsStuckInTheTrapAndNavigationEscapes) {
+  const Sweep s = Sweep::parse(R"(
+base:
+  robot: {model: planar2}
+  start: [0.25, 0.04]
+  target: [0.58, 0.04]
+  obstacles:
+    - {center: [0.38, 0.04], radius: 0.05}
+    - {center: [0.48, 0.04], radius: 0.05}
+  controller:
+    repulsion: {gain: 500, range: 0.1, damping: 20}
+  simulation: {duration: 20.0}
+variants:
+  - {name: repulsion+damping}
+  - {name: navigation, controller.navigation: {gain: 4.0}}
+)", "trap.yaml");
+  const SweepResult r = s.run();
+  ASSERT_EQ(r.outcomes.size(), 2u);
+  const SweepOutcome& rep = r.outcomes[0];
+  EXPECT_FALSE(rep.metrics.reached);
+  EXPECT_TRUE(rep.stuck);  // whether or not the controller's detector reports it
+  EXPECT_TRUE(sweepTrapped(rep));
+  const SweepOutcome& nav = r.outcomes[1];
+  EXPECT_TRUE(nav.metrics.trap_detected);
+  EXPECT_TRUE(sweepTrapped(nav));
+  EXPECT_EQ(sweepSucceeded(nav), nav.metrics.reached);
+
+  const nlohmann::json a = nlohmann::json::parse(s.aggregateJson(r));
+  for (const char* key : {"runs", "success_rate", "collision_rate", "trap_rate",
+                          "mean_time_to_reach", "episodes_per_second", "wall_time_s"})
+    EXPECT_TRUE(a.contains(key)) << key;
+  EXPECT_EQ(a["runs"], 2);
+  EXPECT_DOUBLE_EQ(a["trap_rate"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(a["variants"]["repulsion+damping"]["stuck_rate"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(a["variants"]["navigation"]["trap_detected_rate"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(a["variants"]["navigation"]["success_rate"].get<double>(),
+                   nav.metrics.reached ? 1.0 : 0.0);
+  EXPECT_TRUE(a["variants"]["repulsion+damping"]["mean_time_to_reach"].is_null());
+}
+
+TEST(Sweep, InvalidRunsHaveStatus2AndAReason) {
+  const Sweep s = Sweep::parse(R"(
+base:
+  robot: {model: planar2}
+  start: [0.25, 0.04]
+  target: [0.45, 0.10]
+  obstacles: [{center: [0.35, 0.3], radius: 0.05}]
+  simulation: {duration: 0.1}
+grid:
+  controller.stiffness: [4, -1]
+  obstacles[0].radius: [0.05, 0.3]
+)", "invalid.yaml");
+  ASSERT_EQ(s.runCount(), 4u);
+  const SweepResult r = s.run();
+  EXPECT_EQ(r.outcomes[0].status, 0);
+  EXPECT_EQ(r.outcomes[1].status, 2);  // radius 0.3 covers the start
+  EXPECT_NE(r.outcomes[1].error.find("start"), std::string::npos) << r.outcomes[1].error;
+  EXPECT_EQ(r.outcomes[2].status, 2);
+  EXPECT_NE(r.outcomes[2].error.find("controller.stiffness"), std::string::npos)
+      << r.outcomes[2].error;
+  EXPECT_EQ(r.outcomes[2].error.find("(line"), std::string::npos);  // no line of generated text
+  const auto rows = parseCsv(s.runsCsv(r));
+  EXPECT_EQ(rows[3][column(rows[0], "status")], "2");
+  EXPECT_EQ(rows[3][column(rows[0], "reached")], "");
+  const nlohmann::json a = nlohmann::json::parse(s.aggregateJson(r));
+  EXPECT_EQ(a["invalid_runs"], 3);
+  EXPECT_EQ(a["valid_runs"], 1);
+}
+
+}  // namespace
+}  // namespace impnav
