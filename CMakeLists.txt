@@ -62,7 +62,11 @@ target_link_libraries(impnav_cli PRIVATE impnav CLI11::CLI11 fmt::fmt nlohmann_j
 target_compile_definitions(impnav_cli PRIVATE
   IMPNAV_VERSION="${PROJECT_VERSION}"
   IMPNAV_SOURCE_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/scenarios"
-  IMPNAV_INSTALL_SCENARIOS="${CMAKE_INSTALL_PREFIX}/share/impnav/scenarios")
+  IMPNAV_INSTALL_SCENARIOS="${CMAKE_INSTALL_PREFIX}/share/impnav/scenarios"
+  IMPNAV_SOURCE_VIEWER="${CMAKE_CURRENT_SOURCE_DIR}/view/dist/viewer.js"
+  IMPNAV_INSTALL_VIEWER="${CMAKE_INSTALL_PREFIX}/share/impnav/view/viewer.js")
+
+add_subdirectory(view)  # the 3-D view's bundle (view/CMakeLists.txt)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -73,6 +77,8 @@ install(TARGETS impnav EXPORT impnavTargets
 install(TARGETS impnav_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/impnav/scenarios)
+# The 3-D view's bundle (three.js + view/src), built by scripts/setup.sh; no views without it.
+install(FILES view/dist/viewer.js DESTINATION ${CMAKE_INSTALL_DATADIR}/impnav/view OPTIONAL)
 install(EXPORT impnavTargets NAMESPACE impnav:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/impnav)
 configure_package_config_file(cmake/impnavConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/impnavConfig.cmake

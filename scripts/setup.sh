@@ -51,3 +51,12 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 if [ -f "$here/tests/browser/package.json" ] && [ ! -d "$here/tests/browser/node_modules/playwright-core" ]; then
   (cd "$here/tests/browser" && npm ci --no-audit --no-fund --silent 2>/dev/null || npm install --no-audit --no-fund --silent)
 fi
+
+# The 3-D view (view.html of every run): three.js and esbuild, pinned in view/package-lock.json,
+# bundled once into view/dist/viewer.js, which impnav inlines into each page.
+if [ -f "$here/view/package.json" ]; then
+  if [ ! -d "$here/view/node_modules/three" ] || [ ! -d "$here/view/node_modules/esbuild" ]; then
+    (cd "$here/view" && { npm ci --no-audit --no-fund --silent 2>/dev/null || npm install --no-audit --no-fund --silent; })
+  fi
+  (cd "$here/view" && npm run --silent build)
+fi

@@ -45,3 +45,20 @@ add_test(NAME report_browser
     ${CMAKE_CURRENT_BINARY_DIR}/browser/report/index.html
     --screenshot ${CMAKE_CURRENT_BINARY_DIR}/browser/report-screenshot.png)
 set_tests_properties(report_browser PROPERTIES FIXTURES_REQUIRED report_browser TIMEOUT 300)
+
+# The 3-D views (view.html, docs/report.md) in the same browser, with software WebGL: `impnav run`
+# writes a thesis elbow3 run around a sphere, a planar2 run around a circle and a planar2 run
+# after a moving target (the viewer bundle comes from view/, built by scripts/setup.sh), and
+# check_view.mjs opens each one.
+set(IMPNAV_VIEW_RUNS ${CMAKE_CURRENT_BINARY_DIR}/browser/views)
+add_test(NAME view_browser_fixture
+  COMMAND impnav_cli run --quiet --out ${IMPNAV_VIEW_RUNS}
+    ${PROJECT_SOURCE_DIR}/scenarios/thesis/fig4_3_4.yaml
+    ${PROJECT_SOURCE_DIR}/scenarios/thesis/fig4_2_2.yaml
+    ${PROJECT_SOURCE_DIR}/scenarios/thesis/fig3_5_3.yaml)
+set_tests_properties(view_browser_fixture PROPERTIES FIXTURES_SETUP view_browser TIMEOUT 300)
+add_test(NAME view_browser
+  COMMAND ${IMPNAV_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_view.mjs
+    ${IMPNAV_VIEW_RUNS}/fig4_3_4/view.html ${IMPNAV_VIEW_RUNS}/fig4_2_2/view.html
+    ${IMPNAV_VIEW_RUNS}/fig3_5_3/view.html --screenshot-dir ${IMPNAV_VIEW_RUNS})
+set_tests_properties(view_browser PROPERTIES FIXTURES_REQUIRED view_browser TIMEOUT 300)

@@ -17,5 +17,6 @@ void addRunCommand(CLI::App& app, int& status);
 void addPlotCommand(CLI::App& app, int& status);     // apps/impnav/plot.cpp
 void addFiguresCommand(CLI::App& app, int& status);  // apps/impnav/figures.cpp
 void addSweepCommand(CLI::App& app, int& status);
+void addViewCommand(CLI::App& app, int& status);    // apps/impnav/view.cpp
 
 }  // namespace impnav::cli

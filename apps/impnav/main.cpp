@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   impnav::cli::addPlotCommand(app, status);
   impnav::cli::addFiguresCommand(app, status);
   impnav::cli::addSweepCommand(app, status);
+  impnav::cli::addViewCommand(app, status);
   // CLI11 says "A subcommand is required" or "The following arguments were not expected" without
   // naming the commands: say which word was not one and what the commands are.
   std::vector<std::string> names;

@@ -5,6 +5,7 @@
 #include "impnav/core/error.hpp"
 #include "impnav/report/plot.hpp"
 #include "progress.hpp"
+#include "view.hpp"
 
 namespace impnav::cli {
 
@@ -20,6 +21,7 @@ std::function<void(const std::filesystem::path&, const std::filesystem::path&)> 
         why.replace(at, dir.string().size(), final_dir.string());
       fmt::print(stderr, "impnav: warning: no pictures for {}: {}\n", final_dir.string(), why);
     }
+    writeRunView(dir, final_dir);  // view.html (apps/impnav/view.cpp)
   };
 }
 

@@ -386,6 +386,9 @@ ReportSummary writeReport(const Manifest& manifest, const fs::path& runs_root,
                                                   !d->get<std::string>().empty())
         h += fmt::format("<p>{}</p>\n", esc(d->get<std::string>()));
       runTable(h, r);
+      if (nonEmpty(r.dir / "view.html"))  // the run's 3-D view (report/view.hpp)
+        h += fmt::format("<p><a href=\"{}\">3-D view of the run</a> (play it, turn it)</p>\n",
+                         url(r.dir / "view.html", out_dir));
       h += "<div class=\"pics\">\n";
       int shown = 0;
       for (const std::string& stem : runPictureStems(r.dims)) {

@@ -185,5 +185,20 @@ TEST(Report, MissingPicturesAreDrawnFromTheCsv) {
   EXPECT_FALSE(fs::exists(root / "report" / "overlays"));
 }
 
+// A run with a 3-D view (report/view.hpp) is linked to it; one without is not.
+TEST(Report, LinksTheViewOfARunThatHasOne) {
+  const fs::path root = fs::path(IMPNAV_TEST_TMP) / "report_view_link";
+  const fs::path runs = makeRuns(root);
+  std::ofstream(runs / "sphere" / "view.html") << "<!DOCTYPE html><title>view</title>";
+  const Manifest m = parseManifest(kManifest, "test-figures.yaml");
+  ReportOptions o;
+  o.draw_overlays = false;
+  writeReport(m, runs, root / "report", o);
+  const std::string html = slurp(root / "report" / "index.html");
+  EXPECT_NE(html.find("<a href=\"../runs/sphere/view.html\">3-D view of the run</a>"),
+            std::string::npos);
+  EXPECT_EQ(html.find("runs/line/view.html"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace impnav
