@@ -50,7 +50,8 @@ set_tests_properties(report_browser PROPERTIES FIXTURES_REQUIRED report_browser 
 # writes a thesis elbow3 run around a sphere, a planar2 run around a circle and a planar2 run
 # after a moving target (the viewer bundle comes from view/, built by scripts/setup.sh), and
 # check_view.mjs opens each one.
-set(IMPNAV_VIEW_RUNS ${CMAKE_CURRENT_BINARY_DIR}/browser/views)
+# (not under browser/: the report fixture empties that folder first)
+set(IMPNAV_VIEW_RUNS ${CMAKE_CURRENT_BINARY_DIR}/browser_views)
 add_test(NAME view_browser_fixture
   COMMAND impnav_cli run --quiet --out ${IMPNAV_VIEW_RUNS}
     ${PROJECT_SOURCE_DIR}/scenarios/thesis/fig4_3_4.yaml

@@ -14,7 +14,8 @@
 #include <fmt/format.h>
 
 #include "impnav/core/error.hpp"
-#include "impnav/io/outputs.hpp"
+#include "impnav/io/atomic_file.hpp"
+#include "impnav/io/summary_reader.hpp"
 #include "impnav/model/kinematics.hpp"
 #include "impnav/model/model.hpp"
 
@@ -22,7 +23,8 @@ namespace impnav {
 namespace {
 
 namespace fs = std::filesystem;
-using json = nlohmann::ordered_json;
+using json = nlohmann::ordered_json;  // what the page gets, in this order
+using in_json = nlohmann::json;       // summary.json as read (io/summary_reader.hpp)
 
 constexpr double kFkTolerance = 1e-6;  // [m] recorded tool point vs. forward kinematics
 
@@ -131,23 +133,23 @@ Csv readCsv(const fs::path& file) {
 // summary.json: what the view shows of it. Every field is optional; a field of the wrong type
 // is an error naming it.
 
-const json* field(const json& s, const char* name) {
+const in_json* field(const in_json& s, const char* name) {
   const auto it = s.find(name);
   return it == s.end() || it->is_null() ? nullptr : &*it;
 }
 
 [[noreturn]] void badField(const fs::path& file, const std::string& name, const std::string& want,
-                           const json& got) {
+                           const in_json& got) {
   throw Error(fmt::format("{}: field '{}': expected {}, got {}", file.string(), name, want,
                           got.dump().substr(0, 60)));
 }
 
-double finiteNumber(const fs::path& file, const std::string& name, const json& v) {
+double finiteNumber(const fs::path& file, const std::string& name, const in_json& v) {
   if (!v.is_number() || !std::isfinite(v.get<double>())) badField(file, name, "a number", v);
   return v.get<double>();
 }
 
-std::vector<double> vector(const fs::path& file, const std::string& name, const json& v,
+std::vector<double> vector(const fs::path& file, const std::string& name, const in_json& v,
                            std::size_t min_size, std::size_t max_size) {
   if (!v.is_array() || v.size() < min_size || v.size() > max_size)
     badField(file, name, fmt::format("an array of {}–{} numbers", min_size, max_size), v);
@@ -166,11 +168,11 @@ json rounded(const std::vector<double>& v) {
 // [w, x, y, z] of a rotation given as {"quaternion": [w, x, y, z]}, {"rpy": [r, p, y]} (fixed
 // axes x-y-z) or a 3x3 "rotation" (rows).
 std::optional<std::vector<double>> orientationOf(const fs::path& file, const std::string& where,
-                                                 const json& o) {
-  const json* q = field(o, "quaternion");
-  const json* rpy = field(o, "rpy");
-  const json* rot = field(o, "rotation");
-  if (const json* orient = field(o, "orientation")) {
+                                                 const in_json& o) {
+  const in_json* q = field(o, "quaternion");
+  const in_json* rpy = field(o, "rpy");
+  const in_json* rot = field(o, "rotation");
+  if (const in_json* orient = field(o, "orientation")) {
     if (!orient->is_object()) badField(file, where + ".orientation", "an object", *orient);
     q = field(*orient, "quaternion");
     rpy = field(*orient, "rpy");
@@ -203,27 +205,27 @@ std::optional<std::vector<double>> orientationOf(const fs::path& file, const std
 // One obstacle of summary.json as a shape of the page: {type, parameters..., velocity?}.
 // Today's summaries have spheres ({center, radius}); the other shapes of the scenario format
 // (box, capsule, cylinder, plane) are taken with the scenario's keys.
-json shapeOf(const fs::path& file, std::size_t index, const json& o, int dim) {
+json shapeOf(const fs::path& file, std::size_t index, const in_json& o, int dim) {
   const std::string where = fmt::format("obstacles[{}]", index);
   if (!o.is_object()) badField(file, where, "an object", o);
   std::string type = "sphere";
-  if (const json* s = field(o, "shape")) {
+  if (const in_json* s = field(o, "shape")) {
     if (!s->is_string()) badField(file, where + ".shape", "a string", *s);
     type = s->get<std::string>();
-  } else if (const json* s2 = field(o, "type")) {
+  } else if (const in_json* s2 = field(o, "type")) {
     if (!s2->is_string()) badField(file, where + ".type", "a string", *s2);
     type = s2->get<std::string>();
   }
   if (type == "halfspace") type = "plane";
   const auto dims = static_cast<std::size_t>(dim);
   auto point = [&](const char* key, const char* alt = nullptr) {
-    const json* v = field(o, key);
+    const in_json* v = field(o, key);
     if (!v && alt) v = field(o, alt);
     if (!v) throw Error(fmt::format("{}: {}: a {} needs '{}'", file.string(), where, type, key));
     return rounded(vector(file, where + "." + key, *v, std::min<std::size_t>(dims, 3), 3));
   };
   auto length = [&](const char* key) {
-    const json* v = field(o, key);
+    const in_json* v = field(o, key);
     if (!v) throw Error(fmt::format("{}: {}: a {} needs '{}'", file.string(), where, type, key));
     const double x = finiteNumber(file, where + "." + key, *v);
     if (x < 0.0) badField(file, where + "." + key, "a length >= 0", *v);
@@ -236,7 +238,7 @@ json shapeOf(const fs::path& file, std::size_t index, const json& o, int dim) {
     s["radius"] = length("radius");
   } else if (type == "box") {
     s["center"] = point("center");
-    s["size"] = rounded(vector(file, where + ".size", o.value("size", json()), 3, 3));
+    s["size"] = rounded(vector(file, where + ".size", o.value("size", in_json()), 3, 3));
     if (auto q = orientationOf(file, where, o)) s["quaternion"] = *q;
   } else if (type == "capsule") {
     s["from"] = point("from", "a");
@@ -254,7 +256,7 @@ json shapeOf(const fs::path& file, std::size_t index, const json& o, int dim) {
     // Shown by name as "not drawn" on the page rather than dropped silently.
     return s;
   }
-  if (const json* v = field(o, "velocity")) {
+  if (const in_json* v = field(o, "velocity")) {
     const std::vector<double> vel = vector(file, where + ".velocity", *v, dims, 3);
     if (std::any_of(vel.begin(), vel.end(), [](double x) { return x != 0.0; }))
       s["velocity"] = vel;
@@ -395,16 +397,7 @@ ViewData loadViewData(const fs::path& run_dir, const ViewOptions& options) {
 
   // summary.json (optional).
   const fs::path summary_file = run_dir / "summary.json";
-  json summary = json::object();
-  if (fs::exists(summary_file, ec)) {
-    try {
-      summary = json::parse(readFile(summary_file));
-    } catch (const json::exception& e) {
-      throw Error(fmt::format("{}: not valid JSON: {}", summary_file.string(), e.what()));
-    }
-    if (!summary.is_object())
-      throw Error(fmt::format("{}: expected a JSON object", summary_file.string()));
-  }
+  const in_json summary = readSummary(run_dir).value_or(in_json::object());
 
   Columns c;
   c.t = csv.require("t");
@@ -423,7 +416,7 @@ ViewData loadViewData(const fs::path& run_dir, const ViewOptions& options) {
   c.mode = csv.column("mode");
 
   std::string robot;
-  if (const json* r = field(summary, "robot")) {
+  if (const in_json* r = field(summary, "robot")) {
     if (!r->is_string()) badField(summary_file, "robot", "a string", *r);
     robot = r->get<std::string>();
   } else {
@@ -448,31 +441,36 @@ ViewData loadViewData(const fs::path& run_dir, const ViewOptions& options) {
       decimateRows(t, options.frame_interval, options.max_frames);
 
   double range = -1.0;  // the repulsion range R [m]; < 0: no field
-  if (const json* ctl = field(summary, "controller"))
+  if (const in_json* ctl = field(summary, "controller"))
     if (ctl->is_object())
-      if (const json* rep = field(*ctl, "repulsion"))
+      if (const in_json* rep = field(*ctl, "repulsion"))
         if (rep->is_object())
-          if (const json* rr = field(*rep, "range"))
+          if (const in_json* rr = field(*rep, "range"))
             range = finiteNumber(summary_file, "controller.repulsion.range", *rr);
 
   ViewData out;
   json& j = out.json;
   j["format"] = 1;
-  const json* name = field(summary, "scenario");
+  const in_json* name = field(summary, "scenario");
   j["name"] = name && name->is_string() ? name->get<std::string>()
                                         : run_dir.filename().string();
-  const json* description = field(summary, "description");
-  j["description"] = description && description->is_string() ? *description : json("");
+  const in_json* description = field(summary, "description");
+  j["description"] = description && description->is_string() ? description->get<std::string>()
+                                                              : std::string();
   j["robot"] = robot;
   j["dim"] = dim;
   j["frames"] = kept.size();
   j["rows"] = csv.rows.size();
   for (const char* key : {"status", "reached", "time_to_reach", "final_error", "min_clearance"}) {
-    const json* v = field(summary, key);
-    j[key] = v && (v->is_number() || v->is_boolean()) ? *v : json();
+    const in_json* v = field(summary, key);
+    j[key] = !v                        ? json()
+             : v->is_boolean()         ? json(v->get<bool>())
+             : v->is_number_integer()  ? json(v->get<long long>())
+             : v->is_number()          ? json(v->get<double>())
+                                       : json();
   }
   j["error"] = nullptr;
-  if (const json* e = field(summary, "error"); e && e->is_object())
+  if (const in_json* e = field(summary, "error"); e && e->is_object())
     j["error"] = {{"time", e->value("time", 0.0)}, {"reason", e->value("reason", std::string())}};
   j["range"] = range >= 0.0 ? json(range) : json();
 
@@ -524,7 +522,7 @@ ViewData loadViewData(const fs::path& run_dir, const ViewOptions& options) {
 
   // The start: summary "start", else the first row's tool point.
   std::vector<double> start;
-  if (const json* s = field(summary, "start"))
+  if (const in_json* s = field(summary, "start"))
     start = vector(summary_file, "start", *s, static_cast<std::size_t>(dim),
                    static_cast<std::size_t>(dim));
   else
@@ -532,7 +530,7 @@ ViewData loadViewData(const fs::path& run_dir, const ViewOptions& options) {
   j["start"] = rounded(start);
 
   json obstacles = json::array();
-  if (const json* obs = field(summary, "obstacles")) {
+  if (const in_json* obs = field(summary, "obstacles")) {
     if (!obs->is_array()) badField(summary_file, "obstacles", "an array", *obs);
     for (std::size_t i = 0; i < obs->size(); ++i)
       obstacles.push_back(shapeOf(summary_file, i, (*obs)[i], dim));
