@@ -376,7 +376,7 @@ void checkScene(const Reader& r, const Model<N>& model, const Scenario<N>& s, co
                 const Value& position, const std::optional<Value>& motion) {
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     const Obstacle<N>& o = s.obstacles[i];
-    if ((s.start_x - o.center).norm() <= o.radius)
+    if (contains(o, s.start_x))
       r.fail(start, fmt::format("the start point {} m is inside (or on) obstacles[{}] (center {}, "
                                 "radius {:g})", pointText<N>(s.start_x), i,
                                 pointText<N>(o.center), o.radius));
@@ -416,7 +416,7 @@ void checkScene(const Reader& r, const Model<N>& model, const Scenario<N>& s, co
     }
     for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
       const Obstacle<N>& o = s.obstacles[i];
-      if ((x - o.center).norm() <= o.radius)
+      if (contains(o, x))
         r.fail(where,
                fmt::format("the target{} {} m is inside (or on) obstacles[{}] (center {}, radius "
                            "{:g})", moving ? fmt::format(" at t = {:.4g} s", t) : "",

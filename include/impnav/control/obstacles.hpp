@@ -1,6 +1,7 @@
-// Obstacles and the proximity sensor: the closest point of the closest obstacle surface.
+// The proximity sensor: the closest point of the closest obstacle surface.
 //
-// Spheres for elbow3, circles (in the arm's plane) for planar2. The sensor reports, like the
+// The obstacles are spheres for elbow3, circles (in the arm's plane) for planar2
+// (geometry/sphere.hpp). The sensor reports, like the
 // thesis' Fortran (R3DIMP, loop 231–232), the point of each surface nearest the tool point and
 // keeps the nearest of those. Ties (equal distances to within 1e-12 m) go to the obstacle listed
 // first: deterministic, and independent of the order in which floating-point noise would break
@@ -12,14 +13,9 @@
 #include <span>
 
 #include "impnav/core/types.hpp"
+#include "impnav/geometry/sphere.hpp"
 
 namespace impnav {
-
-template <int N>
-struct Obstacle {
-  Vec<N> center = Vec<N>::Zero();  // [m]
-  double radius = 0.0;             // [m], > 0
-};
 
 template <int N>
 struct SensedPoint {

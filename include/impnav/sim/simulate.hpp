@@ -15,7 +15,7 @@
 
 #include "impnav/control/flags.hpp"
 #include "impnav/control/navigation.hpp"
-#include "impnav/io/scenario.hpp"
+#include "impnav/sim/scenario.hpp"
 
 namespace impnav {
 
