@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "impnav/core/error.hpp"
+#include "impnav/io/scenario.hpp"
 #include "impnav/sweep/sweep.hpp"
 
 namespace impnav::test {
