@@ -63,3 +63,13 @@ add_test(NAME view_browser
     ${IMPNAV_VIEW_RUNS}/fig4_3_4/view.html ${IMPNAV_VIEW_RUNS}/fig4_2_2/view.html
     ${IMPNAV_VIEW_RUNS}/fig3_5_3/view.html --screenshot-dir ${IMPNAV_VIEW_RUNS})
 set_tests_properties(view_browser PROPERTIES FIXTURES_REQUIRED view_browser TIMEOUT 300)
+
+# The layers (docs/architecture.md): no file of a lower layer includes a header of a higher one.
+add_test(NAME layers
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+# ... and the check does catch one (a fixture tree whose model header includes io).
+add_test(NAME layers_catches_an_upward_include
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/layers/upward -DMIN_FILES=1
+    -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties(layers_catches_an_upward_include PROPERTIES
+  PASS_REGULAR_EXPRESSION "include/impnav/model/bad.hpp: #include \"impnav/io/scenario.hpp\": model may not include io")

@@ -1,5 +1,5 @@
 // `impnav figures [--out DIR]`: runs every scenario of the thesis-figures manifest
-// (scenarios/thesis/figures.yaml, docs/report.md) into DIR/runs/<name>/, draws the pictures and
+// (scenarios/figures.yaml, docs/report.md) into DIR/runs/<name>/, draws the pictures and
 // the overlays, and writes DIR/index.html. Every scenario is loaded before anything runs (a bad
 // one: exit 2, nothing written). Exit 0 when every run reached its end, even if a claim fails
 // (the report says so); 3 if a run blew up; 2 on bad input (including a check naming a field
@@ -71,12 +71,12 @@ std::string scenarioName(const AnyScenario& s) {
 
 int figuresCommand(const FiguresOptions& o) {
   const fs::path manifest_file =
-      o.manifest.empty() ? scenariosDir() / "thesis" / "figures.yaml" : fs::path(o.manifest);
+      o.manifest.empty() ? scenariosDir() / "figures.yaml" : fs::path(o.manifest);
   const Manifest full = loadManifest(manifest_file);
   Manifest manifest = select(full, o.only);
   const fs::path out = o.out;
   const fs::path runs_root = out / "runs";
-  const fs::path scenario_dir = manifest_file.parent_path();
+  const fs::path scenario_dir = full.scenario_dir;
   // Also the runs a selected figure's checks compare with (a check's `value: {run: ...}`).
   const std::vector<std::string> needed = manifest.allRuns();
 
@@ -148,7 +148,7 @@ void addFiguresCommand(CLI::App& app, int& status) {
       "figures", "Run the thesis' figures and write the report DIR/index.html");
   cmd->add_option("--out", opts->out, "report folder (default: figures); runs go to DIR/runs");
   cmd->add_option("--manifest", opts->manifest,
-                  "figures manifest (default: the bundled scenarios/thesis/figures.yaml)");
+                  "figures manifest (default: the bundled scenarios/figures.yaml)");
   cmd->add_option("--only", opts->only, "only these figure ids (and the runs they compare with)");
   cmd->add_flag("--report-only", opts->report_only,
                 "do not run anything: rewrite the report from the runs already in DIR/runs");

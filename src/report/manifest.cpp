@@ -150,7 +150,7 @@ std::vector<FigureRun> parseRuns(const Reader& r, const Value& runs) {
     }
     if (!isName(fr.run))
       r.fail(item, fmt::format("'{}' is not a scenario name (letters, digits, _ - . only; it "
-                               "names scenarios/thesis/<name>.yaml)", fr.run));
+                               "names the scenario file <name>.yaml)", fr.run));
     for (const FigureRun& other : out)
       if (other.run == fr.run) r.fail(item, fmt::format("'{}' appears twice", fr.run));
     out.push_back(fr);
@@ -218,10 +218,20 @@ Manifest parseManifest(const std::string& yaml_text, const std::string& origin) 
   if (!root.IsMap())
     r.fail(root.Mark(), "", "", fmt::format("expected a mapping with 'figures', got {}",
                                             yaml::describe(root)));
-  const Map top(r, r.root(root), {"title", "figures"});
+  const Map top(r, r.root(root), {"title", "scenarios", "figures"});
   Manifest m;
   m.file = origin;
   m.title = optionalText(r, top, "title");
+  if (auto v = top.get("scenarios")) {
+    m.scenarios = r.text(*v);
+    const std::filesystem::path p(m.scenarios);
+    bool climbs = false;
+    for (const auto& part : p) climbs = climbs || part == "..";
+    if (m.scenarios.empty() || p.is_absolute() || climbs)
+      r.fail(*v, fmt::format("'{}' must be a folder below the manifest's own (e.g. thesis)",
+                             printableExcerpt(m.scenarios)));
+  }
+  m.scenario_dir = std::filesystem::path(origin).parent_path() / m.scenarios;
   if (m.title.empty()) m.title = "impnav: the thesis' figures, reproduced";
   const Value figs = top.require("figures", "a list of figures");
   if (!figs.node.IsSequence())
@@ -247,6 +257,7 @@ Manifest loadManifest(const std::filesystem::path& file) {
   }
   Manifest m = parseManifest(text, file.string());
   m.file = file;
+  m.scenario_dir = file.parent_path() / m.scenarios;
   return m;
 }
 

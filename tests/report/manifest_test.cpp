@@ -1,4 +1,4 @@
-// The figures manifest (src/report/manifest.cpp): the bundled scenarios/thesis/figures.yaml
+// The figures manifest (src/report/manifest.cpp): the bundled scenarios/figures.yaml
 // loads and names only documented summary fields, and every malformed entry is rejected with
 // the file, the entry and the key in the message.
 #include "impnav/report/manifest.hpp"
@@ -13,7 +13,7 @@ namespace impnav {
 namespace {
 
 const std::filesystem::path kBundled =
-    std::filesystem::path(IMPNAV_SOURCE_DIR) / "scenarios" / "thesis" / "figures.yaml";
+    std::filesystem::path(IMPNAV_SOURCE_DIR) / "scenarios" / "figures.yaml";
 
 // The summary.json fields of docs/outputs.md (the contract's and impnav's additions).
 const std::set<std::string> kSummaryFields = {
@@ -152,6 +152,15 @@ TEST(Manifest, RejectsMalformedEntriesWithFileEntryAndKey) {
   expectRejected(figure("", "      - {run: r1, metric: x, op: '<', value: {metric: x, "
                             "scale: big}}\n"),
                  "value: scale: 'big' is not a number");
+}
+
+TEST(Manifest, ScenariosFolderIsBelowTheManifest) {
+  const Manifest m = parseManifest("scenarios: thesis\n" + figure(""), "/x/figures.yaml");
+  EXPECT_EQ(m.scenario_dir, std::filesystem::path("/x/thesis"));
+  EXPECT_EQ(parseManifest(figure(""), "/x/figures.yaml").scenario_dir,
+            std::filesystem::path("/x/"));
+  expectRejected("scenarios: ../elsewhere\n" + figure(""), "bad.yaml: scenarios: '../elsewhere'");
+  expectRejected("scenarios: /abs\n" + figure(""), "must be a folder below the manifest's own");
 }
 
 TEST(Manifest, AMissingFileIsNamed) {

@@ -42,7 +42,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path thesisDir() { return fs::path(IMPNAV_SOURCE_DIR) / "scenarios" / "thesis"; }
-fs::path manifestFile() { return thesisDir() / "figures.yaml"; }
+fs::path manifestFile() { return fs::path(IMPNAV_SOURCE_DIR) / "scenarios" / "figures.yaml"; }
 
 // Checks of the manifest whose thesis claim our runs do not reproduce (docs/thesis-results.md).
 // Each is required to fail; the reason is printed with it.
@@ -237,12 +237,24 @@ std::pair<double, double> lateralDeviation(const RunData& r) {
 
 // ----------------------------------------------------------------------- one test per scenario
 
+// `impnav run scenarios/thesis/*.yaml` runs them all: every file there is a scenario (the manifest
+// lives in scenarios/, and its `scenarios: thesis` points here).
+TEST(ThesisFigures, EveryFileOfTheThesisFolderIsAScenario) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(thesisDir())) {
+    if (e.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(loadScenario(e.path())) << e.path();
+    ++n;
+  }
+  EXPECT_GT(n, 20);
+  EXPECT_EQ(manifest().scenario_dir, thesisDir());
+}
+
 TEST(ThesisFigures, ManifestNamesEveryBundledScenario) {
   const Manifest& m = manifest();
   std::set<std::string> files, runs;
   for (const auto& e : fs::directory_iterator(thesisDir()))
-    if (e.path().extension() == ".yaml" && e.path().filename() != "figures.yaml")
-      files.insert(e.path().stem().string());
+    if (e.path().extension() == ".yaml") files.insert(e.path().stem().string());
   for (const std::string& r : m.allRuns()) runs.insert(r);
   for (const std::string& f : files)
     EXPECT_TRUE(runs.count(f)) << "scenarios/thesis/" << f << ".yaml is not run by figures.yaml";

@@ -1,7 +1,8 @@
-// The manifest of the thesis figures: scenarios/thesis/figures.yaml (format in docs/report.md).
+// The manifest of the thesis figures: scenarios/figures.yaml (format in docs/report.md).
 //
 // Each entry names one thesis figure (or a pair: a path and its time panels), the runs that
-// reproduce it (scenario stems in the manifest's folder, which are also the run folder names),
+// reproduce it (scenario stems in the folder the manifest's `scenarios` key names, relative to the
+// manifest, by default its own folder; the stems are also the run folder names),
 // whether the runs are drawn together, and the checks on their summary.json that decide whether
 // the thesis' claim holds. Loading is strict: unknown keys, missing keys, duplicate ids, a check
 // on a run the manifest does not list, a malformed metric or operator all throw
@@ -54,6 +55,9 @@ struct FigureSpec {
 struct Manifest {
   std::filesystem::path file;       // where it was loaded from
   std::string title;                // the report's title
+  std::string scenarios;            // `scenarios`: the runs' folder relative to the manifest
+                                    // ("" = the manifest's own folder)
+  std::filesystem::path scenario_dir;  // that folder, resolved against the manifest's folder
   std::vector<FigureSpec> figures;
 
   // Every run a figure names, then every other run a check compares with, without repeats.
