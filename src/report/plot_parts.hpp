@@ -33,6 +33,10 @@ inline const char* const kColour[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd"
 inline const char* const kRunColour[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
                                   "#8c564b", "#17becf", "#7f7f7f"};
 inline const char* const kObstacleFill = "#9e9e9e";
+// Up to this many obstacles are drawn one by one (a labelled circle, a wire sphere); more are
+// drawn as one dataset of circles, so that a scene of 1000 obstacles (the most a scenario may
+// have) still draws in seconds and gives pictures of a reasonable size.
+inline constexpr std::size_t kMaxSingleObstacles = 20;
 
 // A gnuplot double-quoted string; a number as gnuplot reads it; a length in millimetres.
 std::string q(const std::string& s);
@@ -177,6 +181,11 @@ std::string pictureLoop(const std::string& file_stem, int w, int h);
 void plotCommand(Script& s, const std::vector<std::string>& parts, const char* command = "plot");
 // The start / target / end marks of a run, as datablocks $<var>marks index 0, 1, 2.
 void marks(Script& s, const RunPlot& r);
+
+// Many obstacles as one datablock $<name> of rows "x,y[,z],radius" (written before a picture's
+// loop; gnuplot allows datablocks only at the top level).
+void obstacleBlock(Script& s, const std::string& name, const std::vector<ObstacleShape>& obstacles,
+                   int dims);
 
 // The tool path in the plane of task coordinates (a, b) (plot_path.cpp).
 void planePicture(Script& s, const std::vector<RunPlot>& runs, int a, int b,

@@ -3,6 +3,17 @@
 
 namespace impnav::plot {
 
+void obstacleBlock(Script& s, const std::string& name, const std::vector<ObstacleShape>& obstacles,
+                   int dims) {
+  s("${} << EOD", name);
+  for (const ObstacleShape& o : obstacles) {
+    std::string row;
+    for (int d = 0; d < dims; ++d) row += num(o.center[d]) + ",";
+    s("{}{}", row, num(o.radius));
+  }
+  s("EOD");
+}
+
 // The tool path and the target, start, end and obstacles of several runs in the plane of task
 // coordinates (a, b). One run: coloured by role; several: coloured by run.
 void planePicture(Script& s, const std::vector<RunPlot>& runs, int a, int b,
@@ -41,6 +52,9 @@ void planePicture(Script& s, const std::vector<RunPlot>& runs, int a, int b,
   const int key_w = 460, left = 100, top = 100, bottom = 80;
   const int canvas_w = left + plot_w + 30 + key_w, canvas_h = top + plot_h + bottom;
 
+  const bool one_by_one = obstacles.size() <= kMaxSingleObstacles;
+  const std::string block = fmt::format("obstacles_{}{}", A, B);
+  if (!one_by_one) obstacleBlock(s, block, obstacles, runs[0].scan.task_dims);
   s.raw(pictureLoop(file_stem, canvas_w, canvas_h));
   s("  set title {}", q(title));
   s("  set xlabel '{} [m]'; set ylabel '{} [m]'", A, B);
@@ -53,7 +67,7 @@ void planePicture(Script& s, const std::vector<RunPlot>& runs, int a, int b,
   s("  set grid lc rgb '#e0e0e0'");
   s("  set key at screen {:.4f}, screen {:.4f} left top Left reverse spacing 1.2",
     double(left + plot_w + 30) / canvas_w, double(bottom + plot_h) / canvas_h);
-  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+  for (std::size_t i = 0; one_by_one && i < obstacles.size(); ++i) {
     const ObstacleShape& o = obstacles[i];
     s("  set object {} circle at {},{} size first {} fc rgb '{}' fs transparent solid 0.35 "
       "border lc rgb '#555555' behind",
@@ -63,6 +77,10 @@ void planePicture(Script& s, const std::vector<RunPlot>& runs, int a, int b,
       num(o.center[b]));
   }
   std::vector<std::string> parts;
+  if (!one_by_one)  // first, so that it lies behind the paths
+    parts.push_back(fmt::format("${} using {}:{}:{} with circles fc rgb '{}' fs transparent solid "
+                                "0.35 border lc rgb '#555555' notitle",
+                                block, a + 1, b + 1, runs[0].scan.task_dims + 1, kObstacleFill));
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const RunPlot& r = runs[k];
     const std::string colour = overlay ? kRunColour[k % 8] : kColour[0];
@@ -145,6 +163,8 @@ void spacePicture(Script& s, const std::vector<RunPlot>& runs, const std::string
   Range p3[3];
   for (int d = 0; d < 3; ++d) p3[d] = r3[d].padded(0.06, 0.04);
 
+  const bool one_by_one = obstacles.size() <= kMaxSingleObstacles;
+  if (!one_by_one) obstacleBlock(s, "obstacles_xyz", obstacles, 3);
   s.raw(pictureLoop(file_stem, 1300, 860));
   s("  set title {}", q(title));
   s("  set xlabel 'x [m]'; set ylabel 'y [m]'; set zlabel 'z [m]' rotate parallel");
@@ -165,7 +185,14 @@ void spacePicture(Script& s, const std::vector<RunPlot>& runs, const std::string
   s("  set key at screen 0.66, screen 0.88 left top Left reverse spacing 1.2");
   s("  set parametric; set urange [0:2*pi]; set vrange [-pi/2:pi/2]; set isosamples 19,11");
   std::vector<std::string> parts;
-  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+  // Many obstacles: one dataset of circles facing the viewer (radius in x units), not a wire
+  // sphere each (1000 of those took a minute and a 40 MB SVG).
+  if (!one_by_one) {
+    s("  set style fill transparent solid 0.35 border lc rgb '#555555'");
+    parts.push_back(fmt::format("$obstacles_xyz using 1:2:3:4 with circles fc rgb '{}' "
+                                "title 'obstacle'", kObstacleFill));
+  }
+  for (std::size_t i = 0; one_by_one && i < obstacles.size(); ++i) {
     const ObstacleShape& o = obstacles[i];
     parts.push_back(fmt::format(
         "{} + {}*cos(u)*cos(v), {} + {}*sin(u)*cos(v), {} + {}*sin(v) with lines lw 0.6 "

@@ -7,8 +7,12 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
+
+#include <fmt/format.h>
 
 #include "impnav/core/error.hpp"
 #include "impnav/report/trajectory.hpp"
@@ -274,6 +278,51 @@ TEST(Plot, AHundredThousandRowsPlotQuickly) {
   EXPECT_LT(seconds, 30.0);
   // Long runs are drawn every k-th row, so the SVGs stay small.
   EXPECT_LT(fs::file_size(dir / "time.svg"), 8u << 20);
+}
+
+}  // namespace
+}  // namespace impnav
+
+namespace impnav {
+namespace {
+
+// Issue 18 item 5: 1000 obstacles (the most a scenario may have) used to take 75 s and write a
+// 41 MB path.svg (a wire sphere each). Now many obstacles are one dataset of circles: measured
+// 5 s for all the pictures of this run on the shared 2-core machine (load ~12), so 30 s is a
+// bound with a wide margin that the old drawing (58 s here) fails.
+TEST(Plot, AThousandObstaclesPlotInSeconds) {
+  const fs::path root = tmpDir("many_obstacles");
+  const fs::path file = root / "many.yaml";
+  {
+    std::ofstream f(file);
+    f << "name: many\nrobot: {model: elbow3}\nstart: [0.3, 0.2, 0.3]\n"
+         "target: [0.45, -0.15, 0.25]\ncontroller: {repulsion: {gain: 0.01, range: 0.1}}\n"
+         "simulation: {duration: 4}\nobstacles:\n";
+    // A 10 x 10 x 10 lattice around the arm, with a gap along the straight start-target line.
+    int n = 0;
+    for (int i = 0; i < 10; ++i)
+      for (int j = 0; j < 10; ++j)
+        for (int k = 0; k < 11 && n < 1000; ++k) {
+          const double x = -1.2 + 0.27 * i, y = -1.2 + 0.27 * j, z = -0.4 + 0.19 * k;
+          if (std::abs(x - 0.38) < 0.3 && std::abs(y - 0.02) < 0.3 && std::abs(z - 0.28) < 0.2)
+            continue;
+          f << fmt::format("  - {{center: [{}, {}, {}], radius: 0.03}}\n", x, y, z);
+          ++n;
+        }
+    ASSERT_EQ(n, 1000);
+  }
+  const std::string cmd = fmt::format("'{}' run '{}' --out '{}' --no-plots >/dev/null 2>&1",
+                                      IMPNAV_CLI_PATH, file.string(), root.string());
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const auto t0 = std::chrono::steady_clock::now();
+  const PlotResult r = plotRun(root / "many");
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(seconds, 30.0);
+  EXPECT_EQ(r.pictures.size(), 8u);  // path, path_xy, path_xz, time; png and svg
+  EXPECT_LT(fs::file_size(root / "many" / "path.svg"), 10u << 20);
+  EXPECT_NE(slurp(root / "many" / "plot.gp").find("$obstacles_xyz using 1:2:3:4 with circles"),
+            std::string::npos);
 }
 
 }  // namespace
