@@ -9,6 +9,7 @@
 #include <optional>
 #include <sstream>
 #include <string_view>
+#include <utility>
 
 #include <Eigen/Dense>
 #include <fmt/format.h>
@@ -514,6 +515,18 @@ ViewData loadViewData(const fs::path& run_dir, const ViewOptions& options) {
     pairs.push_back(std::move(pair));
   }
   for (const std::string& m : mode_names) modes.push_back(m);
+  // Poses: the tool's and the target's orientation [w, x, y, z] when the file has them.
+  for (const auto& [prefix, key] : {std::pair{"quat_", "tool_quat"},
+                                    std::pair{"target_quat_", "target_quat"}}) {
+    std::vector<int> qc;
+    for (const char* part : {"w", "x", "y", "z"})
+      if (const int col = csv.column(std::string(prefix) + part); col >= 0) qc.push_back(col);
+    if (qc.size() != 4) continue;
+    json quat = json::array();
+    for (std::size_t r : kept)
+      for (int col : qc) quat.push_back(roundTo(*csv.number(r, col), 1e6));
+    j[key] = std::move(quat);
+  }
   j["target"] = std::move(target);
   j["clearance"] = std::move(clearance);
   j["modes"] = std::move(modes);

@@ -2,7 +2,8 @@
 // (SwiftShader) and checks that each one works offline: the page logged no console error or
 // warning and raised no exception, requested nothing but itself, drew the scene (the WebGL
 // canvas has enough pixels that are not the background) at #t=0, drew something else at
-// #t=END (the arm moved), and plays (the time advances after a click on Play).
+// #t=END (the arm moved), shows another picture from the top (a spatial run's camera presets),
+// and plays (the time advances after a click on Play).
 //
 //   node check_view.mjs RUN/view.html... [--screenshot-dir DIR [--at SECONDS]] [--width PX]
 //                       [--height PX]
@@ -166,6 +167,15 @@ async function checkView(view, name, page) {
     await page.waitForFunction((t) => Math.abs(window.impnavView.time - t) < 1e-9,
                                Math.min(at, end), { timeout: 20000 });
     await page.screenshot({ path: path.join(shots, `${name}-at.png`) });
+  }
+
+  // A spatial run's camera presets: the top view is another picture.
+  if (await page.$('#camera')) {
+    await page.selectOption('#camera', 'top');
+    const top = await capture(page);
+    if (!top.error && top.changed < 200)
+      say(`the top view looks like the start view: ${top.changed} pixels changed`);
+    await page.selectOption('#camera', 'home');
   }
 
   // Play from the start: the time advances.

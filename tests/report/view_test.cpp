@@ -272,6 +272,34 @@ simulation: {duration: 2.0}
   EXPECT_NE(e.find("do not give the recorded tool points"), std::string::npos) << e;
 }
 
+// Poses: quat_* columns give the tool's orientation per frame; without target_quat_* none.
+TEST(ViewData, ToolOrientationFromTheQuatColumns) {
+  const fs::path dir = tmpDir("quat");
+  const testing::SynthRun s = testing::spatialAroundSphere("quat");
+  testing::writeSynthRun(dir, s);
+  std::vector<std::string> lines = csvLines(dir / "trajectory.csv");
+  lines[0] += ",quat_w,quat_x,quat_y,quat_z";
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    const double a = 0.001 * static_cast<double>(k);  // a turn about z growing with the row
+    lines[k] += fmt::format(",{},0,0,{}", std::cos(a / 2), std::sin(a / 2));
+  }
+  std::ofstream out(dir / "trajectory.csv");
+  for (const std::string& l : lines) out << l << "\n";
+  out.close();
+  const ViewData v = loadViewData(dir);
+  const json& j = v.json;
+  ASSERT_TRUE(j.contains("tool_quat"));
+  EXPECT_FALSE(j.contains("target_quat"));
+  ASSERT_EQ(j["tool_quat"].size(), v.frames * 4);
+  for (std::size_t f = 0; f < v.frames; f += 100) {
+    const double t = j["t"][f];
+    const double a = 0.001 * static_cast<double>(std::lround(t / s.dt) + 1);
+    EXPECT_NEAR(j["tool_quat"][4 * f].get<double>(), std::cos(a / 2), 1e-6);
+    EXPECT_EQ(j["tool_quat"][4 * f + 1].get<double>(), 0.0);
+    EXPECT_NEAR(j["tool_quat"][4 * f + 3].get<double>(), std::sin(a / 2), 1e-6);
+  }
+}
+
 TEST(ViewHtml, DataCannotCloseItsScriptElement) {
   const fs::path dir = tmpDir("html");
   testing::writeSynthRun(dir, testing::planarAroundCircle("html"));

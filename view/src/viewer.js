@@ -11,6 +11,7 @@
 //   target[F*dim], clearance[F] (null: no obstacle), mode[F] (index into modes[])
 //   pairs[F]     closest-point pairs acting in that frame: [ax, ay(, az), bx, by(, bz), ...]
 //   obstacles    [{type: sphere|box|capsule|cylinder|plane, ...parameters, velocity?}]
+//   tool_quat[F*4], target_quat[F*4]  optional: orientations [w, x, y, z] (poses)
 //   start, range (repulsion range R or null), name, description, robot, status, error,
 //   reached, time_to_reach, min_clearance, final_error
 //
@@ -108,6 +109,14 @@ class RunData {
   armPoint(i, w, k) { return this.lerp(this.d.arm, this.points, i, w, k); }
   target(i, w) { return this.lerp(this.d.target, 1, i, w, 0); }
   tool(i) { return this.vec(this.d.arm, i * this.points + this.points - 1); }
+  // Orientation [w, x, y, z] per frame (poses: tool_quat, target_quat), slerped; null if none.
+  quat(name, i, w) {
+    const a = this.d[name];
+    if (!a) return null;
+    const q = (k) => new THREE.Quaternion(a[4 * k + 1], a[4 * k + 2], a[4 * k + 3], a[4 * k]);
+    const qa = q(i);
+    return w === 0 || i + 1 >= this.frames ? qa : qa.slerp(q(i + 1), w);
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -257,6 +266,8 @@ class Viewer {
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.target.copy(centre);
     this.controls.update();
+    this.home = { centre: centre.clone(), position: this.camera.position.clone(),
+                  up: this.camera.up.clone() };
     this.controls.addEventListener('change', () => this.render());
 
     this.addGround(box, size);
@@ -327,6 +338,10 @@ class Viewer {
     this.scene.add(this.startDot);
     this.targetDot = dot(COLOURS.target, rad * 1.3);
     this.scene.add(this.targetDot);
+    // Poses: the tool's and the target's frames (x red, y green, z blue).
+    this.toolFrame = d.tool_quat ? new THREE.AxesHelper(this.size * 0.06) : null;
+    this.targetFrame = d.target_quat ? new THREE.AxesHelper(this.size * 0.08) : null;
+    for (const f of [this.toolFrame, this.targetFrame]) if (f) this.scene.add(f);
 
     // The target's path when it moves (dashed).
     let moves = false;
@@ -373,6 +388,30 @@ class Viewer {
     }
   }
 
+  // Camera presets: the initial view, or along an axis (top: down z, front: along +y, side:
+  // along -x), at the initial distance.
+  look(preset) {
+    const h = this.home;
+    const dist = h.position.distanceTo(h.centre);
+    const dirs = { top: [0, 0, 1, 0, 1, 0], front: [0, -1, 0, 0, 0, 1], side: [1, 0, 0, 0, 0, 1] };
+    if (preset in dirs) {
+      const [x, y, z, ux, uy, uz] = dirs[preset];
+      this.camera.up.set(ux, uy, uz);
+      this.camera.position.copy(h.centre).add(new THREE.Vector3(x, y, z).multiplyScalar(dist));
+    } else {
+      this.camera.up.copy(h.up);
+      this.camera.position.copy(h.position);
+    }
+    this.controls.target.copy(h.centre);
+    this.camera.lookAt(h.centre);
+    this.controls.dispose();
+    this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+    this.controls.target.copy(h.centre);
+    this.controls.addEventListener('change', () => this.render());
+    this.controls.update();
+    this.render();
+  }
+
   resize() {
     const w = window.innerWidth, h = window.innerHeight;
     this.renderer.setSize(w, h);
@@ -403,6 +442,14 @@ class Viewer {
       m.scale.set(1, len, 1);
     }
     this.targetDot.position.copy(r.target(i, w));
+    if (this.toolFrame) {
+      this.toolFrame.position.copy(pts[r.points - 1]);
+      this.toolFrame.quaternion.copy(r.quat('tool_quat', i, w));
+    }
+    if (this.targetFrame) {
+      this.targetFrame.position.copy(this.targetDot.position);
+      this.targetFrame.quaternion.copy(r.quat('target_quat', i, w));
+    }
     this.pathDone.geometry.setDrawRange(0, i + 1);
     for (const o of this.obstacles) o.update(this.time);
 
@@ -505,9 +552,16 @@ function main() {
     if (s === 1) o.selected = true;
     speed.appendChild(o);
   }
+  const camera = el('select', { id: 'camera', 'aria-label': 'view from' });
+  for (const [v, text] of [['home', 'view: start'], ['top', 'view: top'],
+                           ['front', 'view: front'], ['side', 'view: side']])
+    camera.appendChild(el('option', { value: v }, text));
+  camera.addEventListener('change', () => viewer.look(camera.value));
   const clock = el('span', { id: 'clock' });
   const status = el('span', { id: 'state' });
-  bar.append(play, slider, clock, speed, status);
+  bar.append(play, slider, clock, speed);
+  if (!viewer.planar) bar.append(camera);  // a planar run is seen from the top
+  bar.append(status);
   document.body.appendChild(bar);
 
   const digits = run.t1 >= 100 ? 1 : 2;
@@ -550,10 +604,18 @@ function main() {
     viewer.setTime(Number(slider.value));
   });
   speed.addEventListener('change', () => { viewer.speed = Number(speed.value); });
+  // Keys: space plays or pauses; the arrows step one frame back or on.
   window.addEventListener('keydown', (e) => {
-    if (e.key === ' ' && e.target === document.body) {
+    if (e.target !== document.body) return;
+    if (e.key === ' ') {
       e.preventDefault();
       setPlaying(!viewer.playing);
+    } else if (e.key === 'ArrowLeft' || e.key === 'ArrowRight') {
+      e.preventDefault();
+      setPlaying(false);
+      const [i, w] = run.locate(viewer.time);
+      const k = e.key === 'ArrowRight' ? i + 1 : (w > 0 ? i : i - 1);
+      viewer.setTime(run.t[Math.min(Math.max(k, 0), run.frames - 1)]);
     }
   });
   window.addEventListener('hashchange', () => {

@@ -36,7 +36,8 @@ std::vector<std::size_t> decimateRows(const std::vector<double>& t, double inter
                                       std::size_t max_frames);
 
 // The run's data as the page reads them (the format of view/src/viewer.js, "format": 1): the
-// kept frames' times, chain points, targets, clearances, modes and closest-point pairs, the
+// kept frames' times, chain points, targets, clearances, modes and closest-point pairs (and the
+// tool's and the target's orientations when trajectory.csv has quat_* columns), the
 // obstacles as a shape list ({"type": "sphere", "center", "radius", "velocity"?}, ...), the start
 // and the outcome. Reads RUN_DIR/trajectory.csv and RUN_DIR/summary.json (optional).
 struct ViewData {
