@@ -58,10 +58,22 @@ add_test(NAME view_browser_fixture
     ${PROJECT_SOURCE_DIR}/scenarios/thesis/fig4_2_2.yaml
     ${PROJECT_SOURCE_DIR}/scenarios/thesis/fig3_5_3.yaml)
 set_tests_properties(view_browser_fixture PROPERTIES FIXTURES_SETUP view_browser TIMEOUT 300)
+# ... and synthesized runs with every obstacle shape the page draws, moving ones among them.
+add_executable(impnav_view_fixture ${CMAKE_CURRENT_SOURCE_DIR}/browser/make_views.cpp)
+target_include_directories(impnav_view_fixture PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(impnav_view_fixture PRIVATE impnav fmt::fmt nlohmann_json::nlohmann_json
+  impnav_warnings impnav_build_flags)
+add_test(NAME view_shapes_fixture
+  COMMAND impnav_view_fixture ${CMAKE_CURRENT_BINARY_DIR}/browser_shapes
+    ${PROJECT_SOURCE_DIR}/view/dist/viewer.js)
+set_tests_properties(view_shapes_fixture PROPERTIES FIXTURES_SETUP view_browser TIMEOUT 300)
 add_test(NAME view_browser
   COMMAND ${IMPNAV_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_view.mjs
     ${IMPNAV_VIEW_RUNS}/fig4_3_4/view.html ${IMPNAV_VIEW_RUNS}/fig4_2_2/view.html
-    ${IMPNAV_VIEW_RUNS}/fig3_5_3/view.html --screenshot-dir ${IMPNAV_VIEW_RUNS})
+    ${IMPNAV_VIEW_RUNS}/fig3_5_3/view.html
+    ${CMAKE_CURRENT_BINARY_DIR}/browser_shapes/shapes_spatial/view.html
+    ${CMAKE_CURRENT_BINARY_DIR}/browser_shapes/shapes_planar/view.html
+    --screenshot-dir ${IMPNAV_VIEW_RUNS})
 set_tests_properties(view_browser PROPERTIES FIXTURES_REQUIRED view_browser TIMEOUT 300)
 
 # The layers (docs/architecture.md): no file of a lower layer includes a header of a higher one.
