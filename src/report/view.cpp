@@ -52,8 +52,8 @@ struct Csv {
   std::vector<std::string> columns;
   std::string text;
   struct Row {
-    std::size_t line;                     // 1-based line number in the file
-    std::vector<std::string_view> fields;
+    std::size_t line;       // 1-based line number in the file
+    std::string_view text;  // the row, fields split on demand (a long run has many rows)
   };
   std::vector<Row> rows;
 
@@ -68,10 +68,16 @@ struct Csv {
       throw Error(fmt::format("{}:1: the header has no column '{}'", file.string(), name));
     return c;
   }
+  // The text of row r, column c (the row has the header's number of fields).
+  std::string_view field(std::size_t r, int c) const {
+    std::string_view t = rows[r].text;
+    for (int k = 0; k < c; ++k) t.remove_prefix(t.find(',') + 1);
+    return t.substr(0, t.find(','));
+  }
   // The number in row r, column c; nullopt for an empty field when `optional`.
   std::optional<double> number(std::size_t r, int c, bool optional = false) const {
     const Row& row = rows[r];
-    const std::string_view f = row.fields[static_cast<std::size_t>(c)];
+    const std::string_view f = field(r, c);
     if (f.empty() && optional) return std::nullopt;
     double v = 0.0;
     const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
@@ -119,11 +125,11 @@ Csv readCsv(const fs::path& file) {
       header = false;
       continue;
     }
-    std::vector<std::string_view> fields = split(line);
-    if (fields.size() != csv.columns.size())
+    const auto fields = static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
+    if (fields != csv.columns.size())
       throw Error(fmt::format("{}:{}: expected {} fields as in the header, got {}", file.string(),
-                              line_no, csv.columns.size(), fields.size()));
-    csv.rows.push_back({line_no, std::move(fields)});
+                              line_no, csv.columns.size(), fields));
+    csv.rows.push_back({line_no, line});
   }
   if (header) throw Error(fmt::format("{}: empty file (no header)", file.string()));
   if (csv.rows.empty()) throw Error(fmt::format("{}: no data rows", file.string()));
@@ -491,7 +497,7 @@ ViewData loadViewData(const fs::path& run_dir, const ViewOptions& options) {
     const std::optional<double> cl =
         c.clearance >= 0 ? csv.number(r, c.clearance, true) : std::nullopt;
     clearance.push_back(cl ? json(roundTo(*cl, 1e6)) : json());
-    std::string m = c.mode >= 0 ? std::string(csv.rows[r].fields[c.mode]) : std::string();
+    std::string m = c.mode >= 0 ? std::string(csv.field(r, c.mode)) : std::string();
     auto it = std::find(mode_names.begin(), mode_names.end(), m);
     if (it == mode_names.end()) it = mode_names.insert(mode_names.end(), m);
     mode.push_back(it - mode_names.begin());
@@ -558,7 +564,8 @@ ViewData loadViewData(const fs::path& run_dir, const ViewOptions& options) {
 std::string viewHtml(const ViewData& data, const std::string& script) {
   if (script.find("</script") != std::string::npos || script.find("</SCRIPT") != std::string::npos)
     throw Error("the viewer script contains '</script' and cannot be inlined into the page");
-  std::string payload = data.json.dump();
+  // Text from the files (a mode, a folder name) that is not UTF-8 is shown as U+FFFD.
+  std::string payload = data.json.dump(-1, ' ', false, json::error_handler_t::replace);
   std::string escaped;
   escaped.reserve(payload.size());
   for (char ch : payload) {

@@ -326,6 +326,18 @@ TEST(ViewHtml, DataCannotCloseItsScriptElement) {
             std::string::npos);
 }
 
+TEST(ViewHtml, TextThatIsNotUtf8IsReplacedNotFatal) {
+  const fs::path dir = tmpDir("utf8");
+  testing::writeSynthRun(dir, testing::planarAroundCircle("utf8"));
+  std::string csv = slurp(dir / "trajectory.csv");
+  const std::size_t at = csv.find(",impedance,");  // the first row's mode
+  ASSERT_NE(at, std::string::npos);
+  csv.replace(at, 11, ",imp\xff\xfe,");
+  std::ofstream(dir / "trajectory.csv", std::ios::binary | std::ios::trunc) << csv;
+  const std::string html = viewHtml(loadViewData(dir), "1;");
+  EXPECT_NE(html.find("imp\xEF\xBF\xBD"), std::string::npos);  // U+FFFD
+}
+
 TEST(ViewWrite, WritesThePageWithTheScriptInlined) {
   const fs::path dir = tmpDir("write");
   testing::writeSynthRun(dir, testing::spatialAroundSphere("write"));
