@@ -20,6 +20,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(urdfdom REQUIRED)   # URDF arms (config package of Debian's liburdfdom-dev)
+find_package(mujoco REQUIRED)    # MJCF arms are read through MuJoCo's own parser
 
 # Warnings and sanitizer flags go on our own targets only (never global: they must not leak into
 # projects that use the library).
@@ -47,9 +49,14 @@ target_include_directories(impnav PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(impnav PUBLIC Eigen3::Eigen
-  PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json urdfdom::urdfdom_model mujoco::mujoco
   $<BUILD_INTERFACE:impnav_warnings> $<BUILD_INTERFACE:impnav_build_flags>)
 set_target_properties(impnav PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The bundled arms (robots/*.urdf): found next to the sources from the build tree, under
+# share/impnav/robots when installed (src/model/bundled_arms.cpp).
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/src/model/bundled_arms.cpp APPEND PROPERTY
+  COMPILE_DEFINITIONS IMPNAV_SOURCE_ROBOTS="${CMAKE_CURRENT_SOURCE_DIR}/robots"
+  IMPNAV_INSTALL_ROBOTS="${CMAKE_INSTALL_PREFIX}/share/impnav/robots")
 
 add_executable(impnav_cli)
 file(GLOB IMPNAV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/impnav/*.cpp)
@@ -79,6 +86,7 @@ install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/impnav/scenarios)
 # The 3-D view's bundle (three.js + view/src), built by scripts/setup.sh; no views without it.
 install(FILES view/dist/viewer.js DESTINATION ${CMAKE_INSTALL_DATADIR}/impnav/view OPTIONAL)
+install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/impnav/robots)
 install(EXPORT impnavTargets NAMESPACE impnav:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/impnav)
 configure_package_config_file(cmake/impnavConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/impnavConfig.cmake

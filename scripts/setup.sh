@@ -16,6 +16,8 @@ packages=(
   libmujoco-dev libqhull-dev  # independent engine for tests and benchmarks (its CMake config
                               # names the qhull headers)
   liborocos-kdl-dev        # second reference in the benchmarks
+  liburdfdom-dev           # URDF arms (src/model/urdf_loader.cpp)
+  libfcl-dev               # collision distances between link and obstacle geometry
   gnuplot-nox              # pictures (cairo terminals)
   chromium                 # the report's browser test
   nodejs npm               # drives Chromium in the browser test (playwright-core)

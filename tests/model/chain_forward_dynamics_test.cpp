@@ -1,0 +1,160 @@
+// chainForwardDynamics and chainEnergy (src/model/chain_forward_dynamics.cpp): q̈ of random arms
+// against MuJoCo (relative 1e-6), energy conservation of an unforced undamped run, the thesis
+// elbow arm written as a URDF against the built-in elbow3 (Model<3>, include/impnav/model/), and
+// no heap allocation in any chain algorithm (tests/support/alloc_counter.hpp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "impnav/model/chain_loader.hpp"
+#include "impnav/model/dynamics.hpp"
+#include "impnav/model/kinematics.hpp"
+#include "support/alloc_counter.hpp"
+#include "support/chain_helpers.hpp"
+#include "support/random_chain.hpp"
+
+namespace impnav {
+namespace {
+
+using namespace testsupport;
+
+TEST(ChainForwardDynamics, QddMatchesMujoco) {
+  std::mt19937 rng(31337);
+  double worst = 0.0;
+  for (int dof = 2; dof <= 7; ++dof) {
+    for (int trial = 0; trial < 4; ++trial) {
+      const RandomArm arm = randomArm(rng, dof, trial != 3, trial != 2);
+      const Chain c = loadUrdfString(urdfOf(arm), "random.urdf", optionsOf(arm));
+      MujocoChain mj(mjcfOf(arm));
+      ChainData d = makeChainData(c);
+      for (int s = 0; s < 5; ++s) {
+        const Eigen::VectorXd q = randomQ(rng, arm), qd = randomQ(rng, arm, 2.0),
+                              tau = 5.0 * randomQ(rng, arm, 1.0);
+        chainForwardDynamics(c, d, chainVec(q), chainVec(qd), chainVec(tau));
+        mj.forward(q, qd, tau);
+        const Eigen::VectorXd a = d.qdd;
+        const double rel = (a - mj.qdd()).cwiseAbs().maxCoeff() / (1.0 + a.cwiseAbs().maxCoeff());
+        worst = std::max(worst, rel);
+        EXPECT_LT(rel, 1e-6) << "dof " << dof;
+      }
+    }
+  }
+  std::printf("qdd: worst relative difference vs MuJoCo = %.3g\n", worst);
+}
+
+// RK4 on q̈ = M⁻¹ (−bias): the energy of an unforced, undamped arm stays constant.
+TEST(ChainForwardDynamics, EnergyIsConservedWithoutTorque) {
+  std::mt19937 rng(2024);
+  for (int dof : {2, 4, 7}) {
+    const RandomArm arm = randomArm(rng, dof);
+    const Chain c = loadUrdfString(urdfOf(arm), "random.urdf", optionsOf(arm));
+    ChainData d = makeChainData(c);
+    ChainVec q = chainVec(randomQ(rng, arm, 1.0)), qd = chainVec(randomQ(rng, arm, 1.0));
+    const ChainVec zero = ChainVec::Zero(dof);
+    const double e0 = chainEnergy(c, d, q, qd);
+    auto acc = [&](const ChainVec& qq, const ChainVec& vv) {
+      chainForwardDynamics(c, d, qq, vv, zero);
+      return ChainVec(d.qdd);
+    };
+    const double dt = 2e-4;
+    double scale = 0.0;
+    for (int k = 0; k < 5000; ++k) {  // 1 s
+      const ChainVec a1 = acc(q, qd);
+      const ChainVec v2 = qd + 0.5 * dt * a1, a2 = acc(q + 0.5 * dt * qd, v2);
+      const ChainVec v3 = qd + 0.5 * dt * a2, a3 = acc(q + 0.5 * dt * v2, v3);
+      const ChainVec v4 = qd + dt * a3, a4 = acc(q + dt * v3, v4);
+      q += dt / 6.0 * (qd + 2.0 * v2 + 2.0 * v3 + v4);
+      qd += dt / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+      scale = std::max(scale, 0.5 * qd.dot(d.M * qd));
+    }
+    ASSERT_GT(scale, 0.1) << "the arm must actually move";
+    const double e1 = chainEnergy(c, d, q, qd);
+    EXPECT_LT(std::abs(e1 - e0), 1e-7 * (1.0 + scale)) << "dof " << dof << ": " << e0 << " -> " << e1;
+  }
+}
+
+// The thesis elbow arm (shared spec robots.md / elbow3Parameters) as a URDF: joint 1 about z at
+// height L1, joint 2 at the shoulder turned +90 deg about x, joint 3 at L2 along x, tool at L3.
+std::string elbow3Urdf(const ArmParameters<3>& p) {
+  auto link = [&](int i) {
+    const LinkParameters& l = p.links[i];
+    return fmt::format(
+        "<link name=\"link{}\"><inertial><origin xyz=\"{:.17g} 0 0\"/><mass value=\"{:.17g}\"/>"
+        "<inertia ixx=\"{:.17g}\" iyy=\"{:.17g}\" izz=\"{:.17g}\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
+        "</inertial></link>\n",
+        i + 1, l.com, l.mass, l.inertia.x(), l.inertia.y(), l.inertia.z());
+  };
+  auto joint = [&](int i, const std::string& xyz, const std::string& rpy) {
+    return fmt::format(
+        "<joint name=\"q{}\" type=\"revolute\"><parent link=\"{}\"/><child link=\"link{}\"/>"
+        "<origin xyz=\"{}\" rpy=\"{}\"/><axis xyz=\"0 0 1\"/><limit lower=\"{:.17g}\" "
+        "upper=\"{:.17g}\" effort=\"14\" velocity=\"10\"/></joint>\n",
+        i + 1, i == 0 ? std::string("base") : fmt::format("link{}", i), i + 1, xyz, rpy,
+        p.q_min[i], p.q_max[i]);
+  };
+  std::string x = "<robot name=\"elbow3\"><link name=\"base\"/>\n";
+  x += link(0) + link(1) + link(2) + "<link name=\"tool\"/>\n";
+  x += joint(0, fmt::format("0 0 {:.17g}", p.base_height), "0 0 0");
+  x += joint(1, "0 0 0", "1.5707963267948966 0 0");
+  x += joint(2, fmt::format("{:.17g} 0 0", p.links[1].length), "0 0 0");
+  x += fmt::format("<joint name=\"tool_fixed\" type=\"fixed\"><parent link=\"link3\"/><child "
+                   "link=\"tool\"/><origin xyz=\"{:.17g} 0 0\"/></joint>\n</robot>\n",
+                   p.links[2].length);
+  return x;
+}
+
+TEST(ChainForwardDynamics, Elbow3UrdfEqualsBuiltInElbow3) {
+  const ArmParameters<3> p = elbow3Parameters();
+  const Model<3> model = buildModel(p);
+  const Chain c = loadUrdfString(elbow3Urdf(p), "elbow3.urdf");
+  ASSERT_EQ(c.dof, 3);
+  EXPECT_EQ(c.tool_link, "tool");
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  for (int s = 0; s < 50; ++s) {
+    const Vec<3> q(u(rng), u(rng), u(rng)), qd(u(rng), u(rng), u(rng)), tau(u(rng), u(rng), u(rng));
+    ChainData d = makeChainData(c);
+    chainForwardDynamics(c, d, q, qd, tau);
+    chainJacobians(c, d);
+    chainJdotQd(c, d, qd);
+    EXPECT_LT((d.tool_p - toolPosition(model, q)).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((Mat<3>(d.J) - toolJacobian(model, q)).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((d.Jdot_qd - toolJdotQd(model, q, qd)).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((Mat<3>(d.M) - massMatrix(model, q)).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((Vec<3>(d.bias) - bias(model, q, qd)).cwiseAbs().maxCoeff(), 1e-11);
+    EXPECT_LT((Vec<3>(d.qdd) - forwardDynamics(model, q, qd, tau)).cwiseAbs().maxCoeff(), 1e-10);
+    EXPECT_NEAR(chainEnergy(c, d, q, qd), totalEnergy(model, q, qd), 1e-11);
+  }
+}
+
+TEST(ChainForwardDynamics, NoAlgorithmAllocates) {
+  std::mt19937 rng(8);
+  const RandomArm arm = randomArm(rng, 7);
+  const Chain c = loadUrdfString(urdfOf(arm), "random.urdf", optionsOf(arm));
+  ChainData d = makeChainData(c);
+  const ChainVec q = chainVec(randomQ(rng, arm)), qd = chainVec(randomQ(rng, arm)),
+                 tau = chainVec(randomQ(rng, arm));
+  ChainVec out = ChainVec::Zero(7);
+  const std::size_t n = countAllocations([&] {
+    for (int k = 0; k < 10; ++k) {
+      chainKinematics(c, d, q);
+      chainJacobians(c, d);
+      chainJdotQd(c, d, qd);
+      chainMassMatrix(c, d);
+      chainBias(c, d, qd);
+      chainInverseDynamics(c, d, qd, tau, out);
+      chainFriction(c, qd, out);
+      chainForwardDynamics(c, d, q, qd, tau);
+      out[0] += chainEnergy(c, d, q, qd);
+    }
+  });
+  EXPECT_EQ(n, 0u);
+  EXPECT_TRUE(d.qdd.allFinite() && out.allFinite());
+}
+
+}  // namespace
+}  // namespace impnav
