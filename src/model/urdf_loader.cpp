@@ -15,13 +15,21 @@
 namespace impnav {
 namespace {
 
-// Collects console_bridge messages during one parse (the first error is the reason).
+// Collects console_bridge's error messages during one parse: urdfdom logs the innermost reason
+// first ("Unable to parse component [nan] to a double"), then where it was ("Malformed parent
+// origin element for joint [j1]"); the first three, joined, are the reason.
 class CaptureHandler : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty()) first_error = text;
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR || count_ >= 3) return;
+    if (!first_error.empty()) first_error += "; ";
+    first_error += text;
+    ++count_;
   }
   std::string first_error;
+
+ private:
+  int count_ = 0;
 };
 
 std::mutex& parserMutex() {
