@@ -13,6 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "impnav/model/chain_forward_dynamics.hpp"
+#include "impnav/model/chain_kinematics.hpp"
+#include "impnav/model/chain_loader.hpp"
 #include "impnav/model/dynamics.hpp"
 #include "impnav/model/kinematics.hpp"
 
@@ -315,6 +318,111 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"batch_binary_garbage", e3({"--batch"}),
                 std::string(kGarbage, sizeof(kGarbage) - 1), "line 1"}),
     badCaseName);
+
+// --- arms from files (bundled panda / ur5e, any URDF or MJCF) -----------------------------------
+
+Eigen::MatrixXd rowsOf(const Json& j) {
+  Eigen::MatrixXd m(j.size(), j.empty() ? 0 : j[0].size());
+  for (std::size_t r = 0; r < j.size(); ++r)
+    for (std::size_t c = 0; c < j[r].size(); ++c) m(r, c) = j[r][c].get<double>();
+  return m;
+}
+Eigen::VectorXd listOf(const Json& j) {
+  Eigen::VectorXd v(j.size());
+  for (std::size_t i = 0; i < j.size(); ++i) v[i] = j[i].get<double>();
+  return v;
+}
+
+void expectChainValues(const Json& j, const Chain& c, const ChainVec& q, const ChainVec& qd,
+                       const ChainVec& tau) {
+  std::vector<std::string> keys;
+  for (const auto& item : j.items()) keys.push_back(item.key());
+  EXPECT_EQ(keys, (std::vector<std::string>{"x", "J", "Jdot_qd", "M", "bias", "qdd", "R", "Jr"}));
+  ChainData d = makeChainData(c);
+  chainForwardDynamics(c, d, q, qd, tau);
+  chainJacobians(c, d);
+  chainJdotQd(c, d, qd);
+  EXPECT_EQ(listOf(j["x"]), Eigen::VectorXd(d.tool_p));
+  EXPECT_EQ(rowsOf(j["J"]), Eigen::MatrixXd(d.J));  // 3 x n
+  EXPECT_EQ(listOf(j["Jdot_qd"]), Eigen::VectorXd(d.Jdot_qd));
+  EXPECT_EQ(rowsOf(j["M"]), Eigen::MatrixXd(d.M));
+  EXPECT_EQ(listOf(j["bias"]), Eigen::VectorXd(d.bias));
+  EXPECT_EQ(listOf(j["qdd"]), Eigen::VectorXd(d.qdd));
+  EXPECT_EQ(rowsOf(j["R"]), Eigen::MatrixXd(d.tool_R));
+  EXPECT_EQ(rowsOf(j["Jr"]), Eigen::MatrixXd(d.Jr));
+}
+
+TEST(InspectCli, PandaStateMatchesLibrary) {
+  const CliResult r = runCli({"inspect", "--robot", "panda", "--q", "0,-0.785,0,-2.356,0,1.571,0.785",
+                              "--qd", "0.1,0.2,-0.3,0.4,0.5,-0.6,0.7", "--tau", "1,2,3,4,0.5,0.6,0.7"});
+  expectSuccess(r);
+  const Json j = Json::parse(r.out);
+  ASSERT_EQ(j["J"].size(), 3u);
+  ASSERT_EQ(j["J"][0].size(), 7u);
+  ASSERT_EQ(j["Jr"][0].size(), 7u);
+  ChainVec q(7), qd(7), tau(7);
+  q << 0, -0.785, 0, -2.356, 0, 1.571, 0.785;
+  qd << 0.1, 0.2, -0.3, 0.4, 0.5, -0.6, 0.7;
+  tau << 1, 2, 3, 4, 0.5, 0.6, 0.7;
+  expectChainValues(j, loadBundledArm("panda"), q, qd, tau);
+}
+
+TEST(InspectCli, FileWithToolGravityAndBatch) {
+  const std::string file = std::string(IMPNAV_SOURCE_DIR) + "/robots/ur5e.urdf";
+  const CliResult r = runCli({"inspect", "--robot", file, "--tool", "wrist_2_link", "--gravity",
+                              "0,0,0", "--batch"},
+                             "0.1 -1 1 -1 0.5  0 0 0 0 0  0 0 0 0 0\n\n"
+                             "0 0 0 0 0  1 1 1 1 1  0 1 0 1 0\n");
+  expectSuccess(r, 2);
+  const auto out = lines(r.out);
+  ChainOptions o{"wrist_2_link", Vec3::Zero()};
+  const Chain c = loadChainFile(file, o);
+  ASSERT_EQ(c.dof, 5);
+  const Json j0 = Json::parse(out[0]);
+  EXPECT_EQ(listOf(j0["bias"]), Eigen::VectorXd::Zero(5)) << "no gravity, at rest";
+  ChainVec qd = ChainVec::Constant(5, 1.0), tau(5);
+  tau << 0, 1, 0, 1, 0;
+  const ChainVec q1 = ChainVec::Zero(5);
+  EXPECT_EQ(Json::parse(out[1]), Json::parse(runCli({"inspect", "--robot", file, "--tool",
+                                                      "wrist_2_link", "--gravity", "0,0,0", "--q",
+                                                      "0,0,0,0,0", "--qd", "1,1,1,1,1", "--tau",
+                                                      "0,1,0,1,0"}).out));
+  const CliResult r1 = runCli({"inspect", "--robot", file, "--tool", "wrist_2_link", "--gravity",
+                               "0,0,0", "--q", "0,0,0,0,0", "--qd", "1,1,1,1,1", "--tau", "0,1,0,1,0"});
+  expectSuccess(r1);
+  expectChainValues(Json::parse(r1.out), c, q1, qd, tau);
+}
+
+TEST(InspectCli, BadRobotFilesAreOneLineAndStatus2) {
+  const fs::path dir = fs::path(IMPNAV_TEST_TMP) / "inspect_bad_robot";
+  fs::create_directories(dir);
+  std::ofstream(dir / "zero_axis.urdf")
+      << "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"><inertial><mass value=\"1\"/>"
+         "<inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>"
+         "<joint name=\"j\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/>"
+         "<axis xyz=\"0 0 0\"/></joint></robot>";
+  std::ofstream(dir / "text.urdf") << "hello";
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--robot", (dir / "zero_axis.urdf").string(), "--q", "0"}, "joint 'j': axis is zero"},
+      {{"--robot", (dir / "text.urdf").string(), "--q", "0"}, "not a robot file"},
+      {{"--robot", (dir / "missing.urdf").string(), "--q", "0"}, "unknown robot"},
+      {{"--robot", "panda", "--tool", "nope", "--q", "0"}, "no link 'nope' for the tool"},
+      {{"--robot", "panda", "--q", "0,0"}, "--q: expected 7 comma-separated numbers, got 2"},
+      {{"--robot", "ur5e", "--gravity", "0,-9.81", "--q", "0,0,0,0,0,0"}, "--gravity: expected 3"},
+      {{"--robot", "elbow3", "--tool", "x", "--q", "0,0,0"}, "--tool"},
+  };
+  for (const auto& [args, expected] : cases) {
+    std::vector<std::string> a{"inspect"};
+    a.insert(a.end(), args.begin(), args.end());
+    const CliResult r = runCli(a);
+    EXPECT_EQ(r.signal, 0);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+  }
+  fs::remove_all(dir);
+}
 
 }  // namespace
 }  // namespace impnav
