@@ -2,6 +2,7 @@
 # docs/robustness.md for how they are run and what they check.
 #   fuzz_scenario      parseScenario on arbitrary bytes: a Scenario or impnav::Error, nothing else
 #   fuzz_inspect_line  the `impnav inspect --batch` line parser (parseNumberList, parseFiniteDouble)
+#   fuzz_urdf          loadUrdfString on arbitrary bytes: a Chain with finite dynamics, or impnav::Error
 # Seed corpora: fuzz/corpus/<target>/ (read-only inputs; give the fuzzer a scratch folder first).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "IMPNAV_BUILD_FUZZERS needs clang: -DCMAKE_CXX_COMPILER=clang++ "
@@ -11,7 +12,7 @@ endif()
 # Coverage instrumentation for the code under test (the library), the driver for the targets.
 target_compile_options(impnav PRIVATE -fsanitize=fuzzer-no-link)
 
-foreach(name fuzz_scenario fuzz_inspect_line)
+foreach(name fuzz_scenario fuzz_inspect_line fuzz_urdf)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE impnav impnav_warnings impnav_build_flags)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)

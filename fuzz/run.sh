@@ -10,7 +10,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-10}"
 shift || true
 targets=("$@")
-if ((${#targets[@]} == 0)); then targets=(fuzz_scenario fuzz_inspect_line); fi
+if ((${#targets[@]} == 0)); then targets=(fuzz_scenario fuzz_inspect_line fuzz_urdf); fi
 build="$here/build/fuzz"
 status=0
 for t in "${targets[@]}"; do

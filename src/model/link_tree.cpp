@@ -48,6 +48,9 @@ void checkLink(const LinkTree& t, const TreeLink& l) {
     fail(t, fmt::format("{}: centre of mass {} is not finite or more than 1 km away", where,
                         vecText(l.com)));
   if (!l.inertia.allFinite()) fail(t, where + ": inertia is not finite");
+  if (l.inertia.cwiseAbs().maxCoeff() > kMaxMass * kMaxLength * kMaxLength)
+    fail(t, fmt::format("{}: inertia is absurd (an entry beyond {:g} kg m^2)", where,
+                        kMaxMass * kMaxLength * kMaxLength));
   if (l.mass > 0.0 || !l.inertia.isZero(0.0)) {
     const Mat3 sym = 0.5 * (l.inertia + l.inertia.transpose());
     const Eigen::SelfAdjointEigenSolver<Mat3> es(sym, Eigen::EigenvaluesOnly);
