@@ -5,6 +5,8 @@
 //   BM_ChainKinematics_panda   tool frame, J, Jr and J̇ q̇
 //   BM_ChainDynamics_panda     kinematics + M (CRBA) + bias (RNEA) + q̈ (Cholesky)
 //   BM_MjStep_panda            one mj_step (semi-implicit Euler), from the same state each time
+//   BM_ChainImpedance_panda    the control step alone (control/chain_impedance.hpp: Λ, null space)
+//   BM_ClosedLoopStep_panda    control step + plant q̈ + semi-implicit Euler, no obstacles
 //
 // Setup checks that MuJoCo's q̈ equals impnav's at the benchmark state (relative 1e-6; MuJoCo
 // diagonalises the full tensors), else the benchmark reports an error instead of a time.
@@ -14,6 +16,7 @@
 #include <cmath>
 
 #include "bench_arms.hpp"
+#include "impnav/control/chain_impedance.hpp"
 #include "impnav/model/chain_forward_dynamics.hpp"
 #include "impnav/model/chain_kinematics.hpp"
 #include "impnav/model/chain_loader.hpp"
@@ -95,6 +98,50 @@ void BM_MjStep_panda(benchmark::State& state) {
   mj_deleteModel(m);
 }
 BENCHMARK(BM_MjStep_panda);
+
+ChainTarget pandaTarget() {
+  ChainTarget t;
+  t.position = Vec3(0.45, 0.1, 0.45);
+  return t;
+}
+
+void BM_ChainImpedance_panda(benchmark::State& state) {
+  const Chain arm = loadBundledArm("panda");
+  ChainImpedanceData c = makeChainImpedanceData(arm);
+  ChainImpedanceParams p;
+  PandaState s;
+  p.posture = s.q;
+  p.nullspace_stiffness = 2.0;
+  const ChainTarget t = pandaTarget();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(s.q);
+    chainImpedanceTorque(arm, p, c, s.q, s.qd, t);
+    benchmark::DoNotOptimize(c.tau);
+  }
+}
+BENCHMARK(BM_ChainImpedance_panda);
+
+void BM_ClosedLoopStep_panda(benchmark::State& state) {
+  const Chain arm = loadBundledArm("panda");
+  ChainImpedanceData c = makeChainImpedanceData(arm);
+  ChainData plant = makeChainData(arm);
+  ChainImpedanceParams p;
+  PandaState s;
+  p.posture = s.q;
+  p.nullspace_stiffness = 2.0;
+  const ChainTarget t = pandaTarget();
+  for (auto _ : state) {
+    ChainVec q = s.q, qd = s.qd;  // every step from the same state, as BM_MjStep_panda
+    benchmark::DoNotOptimize(q);
+    chainImpedanceTorque(arm, p, c, q, qd, t);
+    chainForwardDynamics(arm, plant, q, qd, c.tau);
+    qd += kBenchDt * plant.qdd;
+    q += kBenchDt * qd;
+    benchmark::DoNotOptimize(q);
+    benchmark::DoNotOptimize(qd);
+  }
+}
+BENCHMARK(BM_ClosedLoopStep_panda);
 
 }  // namespace
 }  // namespace impnav::bench

@@ -1,0 +1,74 @@
+// Cartesian impedance for chain arms (include/impnav/model/chain.hpp): the tool point (3-D task)
+// of an arm with any number n of joints, fully decoupled as in the thesis (impedance.hpp), with
+// the null space of a redundant arm (n > 3) damped, and optionally held at a posture.
+//
+// Per unit Cartesian mass (desired inertia = identity), as for the thesis arms:
+//   F = K (x_d − x) + B (ẋ_d − ẋ) + ẍ_d                                  [m/s^2]
+//   Λ = (J M⁻¹ Jᵀ)⁻¹                        task-space inertia (3 x 3)   [kg]
+//   τ_task = Jᵀ Λ (F − J̇ q̇) + C q̇ + G                                   [N m]
+// so that with the exact model the tool moves as ẍ = F. Near a singularity J M⁻¹ Jᵀ loses rank:
+// Λ is then the damped inverse (J M⁻¹ Jᵀ + λ² I)⁻¹ with λ² = λmax² (1 − (σmin/ε)²) when the
+// smallest eigenvalue σmin of J M⁻¹ Jᵀ is below ε (Nakamura & Hanafusa's variable damping, as
+// singularity.hpp), so Λ stays bounded by 1/λ².
+// Null space (dynamically consistent, Khatib 1987): J̄ = M⁻¹ Jᵀ Λ, P = I − Jᵀ J̄ᵀ, and
+//   τ_null = P M (Kn (q_posture − q) − Dn q̇)                              [N m]
+// which moves the joints without disturbing the tool's acceleration; with no posture, Kn = 0 and
+// the null-space motion of a redundant arm is damped (it would drift otherwise).
+// Joint-limit dampers (thesis 3.3.1): a joint outside its limits gets −Kq q̇_i on top.
+// Torque clipping: every τ_i is clipped to the joint's effort limit (the actuators could not do more).
+// Everything is computed in a workspace allocated once (ChainImpedanceData): no heap, no I/O.
+#pragma once
+
+#include <Eigen/Dense>
+
+#include "impnav/model/chain.hpp"
+
+namespace impnav {
+
+using ChainTaskMatrix = Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxChainJoints, 3>;  // n x 3
+
+struct ChainImpedanceParams {
+  double stiffness = 4.0;             // K [1/s^2] (per unit Cartesian mass)
+  double damping = 4.0;               // B [1/s]
+  double nullspace_stiffness = 0.0;   // Kn [1/s^2], toward `posture` (0: damping only)
+  double nullspace_damping = 3.0;     // Dn [1/s]
+  ChainVec posture;                   // q_posture (n) [rad]; empty = none
+  double joint_limit_damping = 10.0;  // Kq [N m s/rad]; 0 = off
+  double singular_threshold = 1e-3;   // ε on the eigenvalues of J M⁻¹ Jᵀ [1/kg]
+  double max_damping2 = 1e-3;         // λmax² [1/kg]: Λ ≤ 1/(λ² ...) near singularities
+  bool gravity = true;                // compensate G
+  bool coriolis = true;               // compensate C q̇ and the J̇ q̇ term
+  bool clip = true;                   // clip τ to the joints' effort limits
+};
+
+struct ChainTarget {
+  Vec3 position = Vec3::Zero();       // x_d [m]
+  Vec3 velocity = Vec3::Zero();       // ẋ_d [m/s]
+  Vec3 acceleration = Vec3::Zero();   // ẍ_d [m/s^2]
+};
+
+struct ChainImpedanceData {
+  ChainData model;                    // the controller's model at (q, q̇): x, J, J̇ q̇, M, bias
+  Vec3 x = Vec3::Zero();              // tool point [m]
+  Vec3 xdot = Vec3::Zero();           // tool velocity J q̇ [m/s]
+  Vec3 F = Vec3::Zero();              // commanded tool acceleration [m/s^2]
+  Mat3 A = Mat3::Zero();              // J M⁻¹ Jᵀ [1/kg]
+  Mat3 Lambda = Mat3::Zero();         // task-space inertia Λ [kg]
+  double lambda2 = 0.0;               // damping used on A (0 = exact inverse) [1/kg]
+  ChainTaskMatrix MinvJt;             // M⁻¹ Jᵀ (n x 3)
+  ChainTaskMatrix Jbar;               // dynamically consistent inverse J̄ = M⁻¹ Jᵀ Λ (n x 3)
+  ChainMat P;                         // null-space projector I − Jᵀ J̄ᵀ (n x n)
+  ChainVec tau_task, tau_null, tau_limits, tau;  // the parts and the total (clipped) [N m]
+  ChainVec scratch;
+  bool limits_active = false;         // a joint-limit damper acted
+  bool clipped = false;               // a torque was clipped
+};
+
+ChainImpedanceData makeChainImpedanceData(const Chain& model);
+
+// Fills data.tau for the state (q, q̇) and the target. Allocates nothing.
+void chainImpedanceTorque(const Chain& model, const ChainImpedanceParams& params,
+                          ChainImpedanceData& data, const ChainVec& q, const ChainVec& qd,
+                          const ChainTarget& target);
+
+}  // namespace impnav

@@ -1,0 +1,105 @@
+#include "impnav/control/chain_impedance.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "impnav/model/chain_crba.hpp"
+#include "impnav/model/chain_kinematics.hpp"
+#include "impnav/model/chain_rnea.hpp"
+
+namespace impnav {
+
+ChainImpedanceData makeChainImpedanceData(const Chain& model) {
+  const int n = model.dof;
+  ChainImpedanceData d;
+  d.model = makeChainData(model);
+  d.MinvJt = ChainTaskMatrix::Zero(n, 3);
+  d.Jbar = ChainTaskMatrix::Zero(n, 3);
+  d.P = ChainMat::Identity(n, n);
+  d.tau_task = ChainVec::Zero(n);
+  d.tau_null = ChainVec::Zero(n);
+  d.tau_limits = ChainVec::Zero(n);
+  d.tau = ChainVec::Zero(n);
+  d.scratch = ChainVec::Zero(n);
+  return d;
+}
+
+void chainImpedanceTorque(const Chain& model, const ChainImpedanceParams& p, ChainImpedanceData& d,
+                          const ChainVec& q, const ChainVec& qd, const ChainTarget& target) {
+  const int n = model.dof;
+  ChainData& m = d.model;
+  chainKinematics(model, m, q);
+  chainJacobians(model, m);
+  chainJdotQd(model, m, qd);
+  chainMassMatrix(model, m);
+  chainBias(model, m, qd);  // C q̇ + G
+  m.llt.compute(m.M);
+
+  d.x = m.tool_p;
+  d.xdot = m.J * qd;
+  d.F = p.stiffness * (target.position - d.x) + p.damping * (target.velocity - d.xdot) +
+        target.acceleration;
+
+  // Λ = (J M⁻¹ Jᵀ)⁻¹, damped near singularities.
+  d.MinvJt = m.J.transpose();
+  m.llt.solveInPlace(d.MinvJt);
+  d.A = m.J * d.MinvJt;
+  d.A = 0.5 * (d.A + d.A.transpose());
+  Eigen::SelfAdjointEigenSolver<Mat3> eig;
+  eig.computeDirect(d.A, Eigen::EigenvaluesOnly);
+  const double sigma = std::max(eig.eigenvalues()[0], 0.0);
+  d.lambda2 = 0.0;
+  if (sigma < p.singular_threshold) {
+    const double r = sigma / p.singular_threshold;
+    d.lambda2 = p.max_damping2 * (1.0 - r * r);
+  }
+  d.Lambda = (d.A + d.lambda2 * Mat3::Identity()).llt().solve(Mat3::Identity());
+
+  // Task torque.
+  Vec3 a = d.F;
+  if (p.coriolis) a -= m.Jdot_qd;
+  d.tau_task = m.J.transpose() * (d.Lambda * a);
+  if (p.coriolis && p.gravity) {
+    d.tau_task += m.bias;
+  } else if (p.gravity || p.coriolis) {
+    // bias = C q̇ + G: split by one more pass with q̇ = 0 (G alone)
+    d.scratch = m.bias;
+    d.tau_limits.setZero();
+    chainBias(model, m, d.tau_limits);  // G
+    if (p.gravity) d.tau_task += m.bias;
+    else d.tau_task += d.scratch - m.bias;
+  }
+
+  // Null space: τ_null = P M (Kn (q_p − q) − Dn q̇), P = I − Jᵀ J̄ᵀ.
+  d.Jbar = d.MinvJt * d.Lambda;
+  d.P.setIdentity(n, n);
+  d.P.noalias() -= m.J.transpose() * d.Jbar.transpose();
+  d.scratch = -p.nullspace_damping * qd;
+  if (p.posture.size() == n && p.nullspace_stiffness > 0.0)
+    d.scratch += p.nullspace_stiffness * (p.posture - q);
+  d.tau_limits.noalias() = m.M * d.scratch;
+  d.tau_null.noalias() = d.P * d.tau_limits;
+
+  // Joint-limit dampers.
+  d.limits_active = false;
+  for (int i = 0; i < n; ++i) {
+    const ChainJoint& j = model.joints[i];
+    const bool outside = q[i] > j.q_max || q[i] < j.q_min;
+    d.tau_limits[i] = outside && p.joint_limit_damping > 0.0 ? -p.joint_limit_damping * qd[i] : 0.0;
+    d.limits_active = d.limits_active || (outside && p.joint_limit_damping > 0.0);
+  }
+
+  d.tau = d.tau_task + d.tau_null + d.tau_limits;
+  d.clipped = false;
+  if (p.clip) {
+    for (int i = 0; i < n; ++i) {
+      const double lim = model.joints[i].effort_limit;
+      if (std::abs(d.tau[i]) > lim) {
+        d.tau[i] = std::clamp(d.tau[i], -lim, lim);
+        d.clipped = true;
+      }
+    }
+  }
+}
+
+}  // namespace impnav

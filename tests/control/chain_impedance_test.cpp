@@ -1,0 +1,221 @@
+// chainImpedanceTorque (src/control/chain_impedance.cpp) on the bundled Panda (7 joints: 4
+// redundant) and UR5e: the plant's tool acceleration equals the commanded F (full decoupling),
+// the null-space torque leaves the tool alone, a closed loop reaches a target along a straight
+// line with the null space at rest (no drift), the posture pulls the joints, joint-limit dampers
+// and torque clipping act, a singular pose gives bounded torques, nothing allocates.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "impnav/control/chain_impedance.hpp"
+#include "impnav/model/chain_forward_dynamics.hpp"
+#include "impnav/model/chain_kinematics.hpp"
+#include "impnav/model/chain_loader.hpp"
+#include "support/alloc_counter.hpp"
+
+namespace impnav {
+namespace {
+
+ChainVec pandaReady() {
+  ChainVec q(7);
+  q << 0.1, -0.785, 0.2, -2.356, 0.3, 1.571, 0.785;
+  return q;
+}
+
+TEST(ChainImpedance, ToolAccelerationIsTheCommandAndTheNullSpaceLeavesItAlone) {
+  const Chain arm = loadBundledArm("panda");
+  ChainImpedanceParams p;
+  p.clip = false;
+  p.joint_limit_damping = 0.0;
+  p.nullspace_stiffness = 3.0;
+  p.posture = pandaReady();
+  ChainImpedanceData c = makeChainImpedanceData(arm);
+  ChainData plant = makeChainData(arm);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int s = 0; s < 20; ++s) {
+    ChainVec q = pandaReady(), qd(7);
+    for (int i = 0; i < 7; ++i) {
+      q[i] += 0.4 * u(rng);
+      qd[i] = u(rng);
+    }
+    ChainTarget target;
+    target.position = Vec3(0.4 + 0.1 * u(rng), 0.1 * u(rng), 0.5 + 0.1 * u(rng));
+    target.velocity = Vec3(u(rng), u(rng), u(rng)) * 0.1;
+    chainImpedanceTorque(arm, p, c, q, qd, target);
+    ASSERT_EQ(c.lambda2, 0.0) << "not near a singularity";
+    chainForwardDynamics(arm, plant, q, qd, c.tau);
+    chainJacobians(arm, plant);
+    chainJdotQd(arm, plant, qd);
+    const Vec3 xdd = plant.J * plant.qdd + plant.Jdot_qd;
+    EXPECT_LT((xdd - c.F).norm(), 1e-9 * (1.0 + c.F.norm())) << "sample " << s;
+    // the null-space torque alone accelerates no tool point: J M⁻¹ τ_null = 0
+    ChainVec a = c.tau_null;
+    plant.llt.solveInPlace(a);
+    EXPECT_LT((plant.J * a).norm(), 1e-10 * (1.0 + c.tau_null.norm()));
+    EXPECT_GT(c.tau_null.norm(), 1e-3) << "the null-space term must be doing something";
+  }
+}
+
+// Semi-implicit Euler closed loop, plant = model.
+struct LoopResult {
+  Vec3 final_x;
+  double final_speed = 0.0, max_deviation = 0.0, max_tau_ratio = 0.0;
+  ChainVec q;
+};
+
+LoopResult closedLoop(const Chain& arm, ChainImpedanceParams p, ChainVec q, const Vec3& target, double T) {
+  ChainImpedanceData c = makeChainImpedanceData(arm);
+  ChainData plant = makeChainData(arm);
+  ChainVec qd = ChainVec::Zero(arm.dof);
+  chainKinematics(arm, plant, q);
+  const Vec3 x0 = plant.tool_p, dir = (target - x0).normalized();
+  ChainTarget t;
+  t.position = target;
+  LoopResult r;
+  const double dt = 1e-3;
+  for (int k = 0; k < static_cast<int>(T / dt); ++k) {
+    chainImpedanceTorque(arm, p, c, q, qd, t);
+    for (int i = 0; i < arm.dof; ++i)
+      r.max_tau_ratio = std::max(r.max_tau_ratio, std::abs(c.tau[i]) / arm.joints[i].effort_limit);
+    chainForwardDynamics(arm, plant, q, qd, c.tau);
+    qd += dt * plant.qdd;
+    q += dt * qd;
+    const Vec3 off = c.x - x0;
+    r.max_deviation = std::max(r.max_deviation, (off - off.dot(dir) * dir).norm());
+  }
+  chainKinematics(arm, plant, q);
+  r.final_x = plant.tool_p;
+  r.final_speed = qd.norm();
+  r.q = q;
+  return r;
+}
+
+TEST(ChainImpedance, PandaReachesATargetStraightAndTheNullSpaceComesToRest) {
+  const Chain arm = loadBundledArm("panda");
+  ChainData d = makeChainData(arm);
+  chainKinematics(arm, d, pandaReady());
+  const Vec3 target = d.tool_p + Vec3(0.1, -0.15, 0.08);
+  const LoopResult r = closedLoop(arm, ChainImpedanceParams{}, pandaReady(), target, 8.0);
+  EXPECT_LT((r.final_x - target).norm(), 1e-4);
+  EXPECT_LT(r.max_deviation, 1e-3);        // K, B the same on every axis: a straight line
+  EXPECT_LT(r.final_speed, 1e-3);          // every joint at rest: no null-space drift
+  EXPECT_LT(r.max_tau_ratio, 1.0);         // within the torque limits all along
+  // Without null-space damping the redundant joints keep moving (the test would catch a no-op).
+  ChainImpedanceParams undamped;
+  undamped.nullspace_damping = 0.0;
+  const LoopResult drift = closedLoop(arm, undamped, pandaReady(), target, 8.0);
+  EXPECT_LT((drift.final_x - target).norm(), 1e-3);
+  EXPECT_GT(drift.final_speed, 10.0 * r.final_speed);
+}
+
+TEST(ChainImpedance, PosturePullsTheRedundantJoints) {
+  const Chain arm = loadBundledArm("panda");
+  ChainData d = makeChainData(arm);
+  const ChainVec q0 = pandaReady();
+  chainKinematics(arm, d, q0);
+  const Vec3 target = d.tool_p;  // hold the tool where it is
+  ChainVec posture = q0;
+  posture[2] += 0.4;
+  posture[0] -= 0.2;
+  ChainImpedanceParams p;
+  p.nullspace_stiffness = 4.0;
+  p.posture = posture;
+  // The null-space part of the posture error, P M Kn (q_posture − q), at a state at rest.
+  ChainImpedanceData c = makeChainImpedanceData(arm);
+  ChainTarget t;
+  t.position = target;
+  auto projectedError = [&](const ChainVec& q) {
+    chainImpedanceTorque(arm, p, c, q, ChainVec::Zero(7), t);
+    return c.tau_null.norm();
+  };
+  const LoopResult with = closedLoop(arm, p, q0, target, 10.0);
+  EXPECT_LT((with.final_x - target).norm(), 1e-4);
+  EXPECT_LT((with.q - posture).norm(), (q0 - posture).norm());  // closer to the posture
+  EXPECT_LT(projectedError(with.q), 0.01 * projectedError(q0));  // as close as the task allows
+  const LoopResult without = closedLoop(arm, ChainImpedanceParams{}, q0, target, 10.0);
+  EXPECT_LT((without.q - q0).norm(), 1e-6);  // no posture, nothing to do: the arm stays
+}
+
+TEST(ChainImpedance, Ur5eReachesATarget) {
+  const Chain arm = loadBundledArm("ur5e");
+  ChainVec q(6);
+  q << 0.3, -1.2, 1.4, -1.7, -1.57, 0.2;
+  ChainData d = makeChainData(arm);
+  chainKinematics(arm, d, q);
+  const Vec3 target = d.tool_p + Vec3(-0.1, 0.1, 0.1);
+  const LoopResult r = closedLoop(arm, ChainImpedanceParams{}, q, target, 8.0);
+  EXPECT_LT((r.final_x - target).norm(), 1e-4);
+  EXPECT_LT(r.max_deviation, 1e-3);
+  EXPECT_LT(r.final_speed, 1e-2);
+}
+
+TEST(ChainImpedance, LimitsDampersClippingAndSingularity) {
+  const Chain arm = loadBundledArm("panda");
+  ChainImpedanceData c = makeChainImpedanceData(arm);
+  ChainImpedanceParams p;
+  ChainVec q = pandaReady(), qd = ChainVec::Zero(7);
+  q[3] = 0.1;  // joint 4 beyond its upper limit (-0.0698)
+  qd[3] = 0.5;
+  ChainTarget t;
+  t.position = Vec3(0.5, 0.0, 0.4);
+  chainImpedanceTorque(arm, p, c, q, qd, t);
+  EXPECT_TRUE(c.limits_active);
+  EXPECT_DOUBLE_EQ(c.tau_limits[3], -p.joint_limit_damping * 0.5);
+  EXPECT_EQ(c.tau_limits[0], 0.0);
+  // clipping to the effort limits
+  t.position = Vec3(5.0, 5.0, 5.0);
+  p.stiffness = 1000.0;
+  chainImpedanceTorque(arm, p, c, pandaReady(), ChainVec::Zero(7), t);
+  EXPECT_TRUE(c.clipped);
+  for (int i = 0; i < 7; ++i) EXPECT_LE(std::abs(c.tau[i]), arm.joints[i].effort_limit);
+}
+
+// Three parallel z axes: the tool cannot move along z, J M⁻¹ Jᵀ is singular everywhere.
+TEST(ChainImpedance, SingularTaskIsDampedAndBounded) {
+  std::string urdf = "<robot name=\"planar3\"><link name=\"l0\"/>";
+  for (int i = 1; i <= 3; ++i)
+    urdf += "<link name=\"l" + std::to_string(i) + "\"><inertial><origin xyz=\"0.15 0 0\"/>"
+            "<mass value=\"1\"/><inertia ixx=\"0.001\" iyy=\"0.01\" izz=\"0.01\" ixy=\"0\" "
+            "ixz=\"0\" iyz=\"0\"/></inertial></link><joint name=\"j" + std::to_string(i) +
+            "\" type=\"continuous\"><parent link=\"l" + std::to_string(i - 1) + "\"/><child link=\"l" +
+            std::to_string(i) + "\"/><origin xyz=\"" + (i == 1 ? "0" : "0.3") +
+            " 0 0\"/><axis xyz=\"0 0 1\"/></joint>";
+  urdf += "<link name=\"tip\"/><joint name=\"t\" type=\"fixed\"><parent link=\"l3\"/><child "
+          "link=\"tip\"/><origin xyz=\"0.3 0 0\"/></joint></robot>";
+  const Chain arm = loadUrdfString(urdf, "planar3.urdf", {"", Vec3::Zero()});
+  ChainImpedanceParams p;
+  p.clip = false;
+  ChainImpedanceData c = makeChainImpedanceData(arm);
+  ChainVec q(3);
+  q << 0.3, 0.5, -0.4;
+  ChainTarget t;
+  t.position = Vec3(0.4, 0.3, 0.5);  // z out of reach
+  chainImpedanceTorque(arm, p, c, q, ChainVec::Zero(3), t);
+  EXPECT_NEAR(c.lambda2, p.max_damping2, 1e-12 * p.max_damping2);  // σmin = 0: full damping
+  EXPECT_TRUE(c.tau.allFinite());
+  EXPECT_LE(c.Lambda.norm(), std::sqrt(3.0) / c.lambda2);  // Λ ≤ 1/λ² in every direction
+  EXPECT_GT(c.tau.norm(), 0.0);  // the reachable x, y part still pulls
+}
+
+TEST(ChainImpedance, AllocatesNothing) {
+  const Chain arm = loadBundledArm("panda");
+  ChainImpedanceData c = makeChainImpedanceData(arm);
+  ChainImpedanceParams p;
+  p.nullspace_stiffness = 2.0;
+  p.posture = pandaReady();
+  ChainVec q = pandaReady(), qd = ChainVec::Constant(7, 0.2);
+  ChainTarget t;
+  t.position = Vec3(0.4, 0.1, 0.5);
+  const std::size_t n = testsupport::countAllocations([&] {
+    for (int k = 0; k < 10; ++k) chainImpedanceTorque(arm, p, c, q, qd, t);
+    chainImpedanceTorque(arm, p, c, ChainVec::Zero(7), qd, t);  // the damped branch too
+  });
+  EXPECT_EQ(n, 0u);
+  EXPECT_TRUE(c.tau.allFinite());
+}
+
+}  // namespace
+}  // namespace impnav
