@@ -2,7 +2,11 @@
 //
 // urdfdom reports its parse errors through console_bridge; they are captured here (instead of
 // printed) and become the reason of the one-line impnav::Error.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
 #include <mutex>
+#include <vector>
 #include <string>
 
 #include <console_bridge/console.h>
@@ -78,6 +82,33 @@ void addShape(TreeLink& link, const urdf::Collision& c) {
   link.shapes.push_back(s);
 }
 
+// URDF has no capsule: it is written as a cylinder with a sphere of the same radius on each end
+// of its axis. Such triples of one link become one capsule shape.
+void mergeCapsules(TreeLink& link) {
+  std::vector<ChainShape>& v = link.shapes;
+  auto near = [](const Vec3& a, const Vec3& b) { return (a - b).norm() <= 1e-9 * (1.0 + a.norm()); };
+  for (std::size_t c = 0; c < v.size(); ++c) {
+    if (v[c].kind != ChainShape::Kind::cylinder) continue;
+    const Vec3 half = 0.5 * v[c].length * v[c].rotation.col(2);
+    const Vec3 ends[2] = {v[c].origin - half, v[c].origin + half};
+    std::size_t found[2] = {v.size(), v.size()};
+    for (int e = 0; e < 2; ++e)
+      for (std::size_t k = 0; k < v.size(); ++k)
+        if (k != found[0] && v[k].kind == ChainShape::Kind::sphere &&
+            std::abs(v[k].radius - v[c].radius) <= 1e-12 * (1.0 + v[c].radius) &&
+            near(v[k].origin, ends[e])) {
+          found[e] = k;
+          break;
+        }
+    if (found[0] == v.size() || found[1] == v.size()) continue;
+    v[c].kind = ChainShape::Kind::capsule;
+    const std::size_t hi = std::max(found[0], found[1]), lo = std::min(found[0], found[1]);
+    v.erase(v.begin() + static_cast<std::ptrdiff_t>(hi));
+    v.erase(v.begin() + static_cast<std::ptrdiff_t>(lo));
+    c = static_cast<std::size_t>(-1);  // indices moved: start over (a link has few shapes)
+  }
+}
+
 }  // namespace
 
 LinkTree urdfLinkTree(const std::string& xml, const std::string& origin) {
@@ -119,6 +150,7 @@ LinkTree urdfLinkTree(const std::string& xml, const std::string& origin) {
     }
     for (const auto& c : link->collision_array)
       if (c) addShape(l, *c);
+    mergeCapsules(l);
     tree.links.push_back(std::move(l));
   }
   for (const auto& [name, joint] : model->joints_) {

@@ -86,6 +86,12 @@ TEST(BundledArms, PandaPublishedNumbers) {
   const Chain flange = loadBundledArm("panda", {"panda_link8", std::nullopt});
   chainKinematics(flange, d, ChainVec::Zero(7));
   EXPECT_LT((d.tool_p - Vec3(0.088, 0.0, 0.926)).norm(), 1e-12);  // panda.md: flange at q = 0
+  int capsules = 0;
+  for (const ChainShape& s : c.shapes) {
+    EXPECT_EQ(s.kind, ChainShape::Kind::capsule) << s.link;  // every cylinder + 2 spheres merged
+    capsules += s.kind == ChainShape::Kind::capsule;
+  }
+  EXPECT_EQ(capsules, 12);  // franka_ros's A1 .. A12
   for (int i = 0; i < 7; ++i) {
     bool has = false;
     for (const ChainShape& s : c.shapes) has = has || s.body == i;
@@ -111,6 +117,14 @@ TEST(BundledArms, Ur5ePublishedNumbers) {
   ChainData d = makeChainData(c);
   chainKinematics(c, d, ChainVec::Zero(6));
   EXPECT_LT((d.tool_p - Vec3(-0.8172, -0.2329, 0.0628)).norm(), 1e-12);  // ur5e.md, derived
+  int capsules = 0, cylinders = 0;
+  for (const ChainShape& s : c.shapes) {
+    capsules += s.kind == ChainShape::Kind::capsule;
+    cylinders += s.kind == ChainShape::Kind::cylinder;
+  }
+  EXPECT_EQ(capsules, 8);   // menagerie's M1 .. M8
+  EXPECT_EQ(cylinders, 2);  // M9 (flat ends) and the base
+  EXPECT_EQ(c.shapes.size(), 10u);
   for (int i = 0; i < 6; ++i) {
     bool has = false;
     for (const ChainShape& s : c.shapes) has = has || s.body == i;

@@ -64,7 +64,9 @@ struct ChainBody {
   Mat3 inertia = Mat3::Zero();         // rotational inertia about the COM, body axes [kg m^2]
 };
 
-// A primitive collision shape fixed in a body (or the base), as the file gives it.
+// A primitive collision shape fixed in a body (or the base), as the file gives it. A URDF
+// cylinder with a sphere of its radius on each end of its axis is read as one capsule (URDF has
+// no capsule element); MJCF capsules are read as they are.
 struct ChainShape {
   enum class Kind { sphere, cylinder, box, capsule };
   Kind kind = Kind::sphere;
