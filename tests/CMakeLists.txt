@@ -1,12 +1,15 @@
 find_package(GTest REQUIRED)
 find_package(mujoco REQUIRED)
+# FCL: the independent oracle of tests/geometry (Debian libfcl-dev); the test binary only, never
+# the library.
+find_package(fcl REQUIRED)
 include(GoogleTest)
 
 # One test binary; sources mirror src/ (tests/model/dynamics_test.cpp tests src/model/dynamics.cpp).
 file(GLOB_RECURSE IMPNAV_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(impnav_tests ${IMPNAV_TEST_SOURCES})
 target_include_directories(impnav_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(impnav_tests PRIVATE impnav GTest::gtest GTest::gtest_main mujoco::mujoco
+target_link_libraries(impnav_tests PRIVATE impnav GTest::gtest GTest::gtest_main mujoco::mujoco fcl
   fmt::fmt nlohmann_json::nlohmann_json yaml-cpp impnav_warnings impnav_build_flags)
 target_compile_definitions(impnav_tests PRIVATE
   IMPNAV_CLI_PATH="$<TARGET_FILE:impnav_cli>"

@@ -1,0 +1,244 @@
+// Signed distance of two shapes: the closed forms, and the dispatch to GJK/EPA
+// (distance_convex.cpp) for the pairs without one.
+//
+// Closed forms (exact to rounding):
+//   point/segment cores against each other (sphere–sphere, sphere–capsule, capsule–capsule);
+//   a point core against a box or a cylinder (sphere–box, sphere–cylinder), inside included;
+//   any shape against a half-space: its support point along −normal.
+// Everything else (capsule–box, capsule–cylinder, box–box, box–cylinder, cylinder–cylinder) runs
+// GJK/EPA on the cores.
+#include "impnav/geometry/distance.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "distance_convex.hpp"
+
+namespace impnav::geometry {
+
+using detail::Core;
+
+void closestSegmentSegment(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1,
+                           double& s, double& t) {
+  // Ericson, "Real-Time Collision Detection" §5.1.9.
+  const Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  constexpr double kEps = 1e-300;
+  if (a <= kEps && e <= kEps) {
+    s = t = 0.0;
+    return;
+  }
+  if (a <= kEps) {
+    s = 0.0;
+    t = std::clamp(f / e, 0.0, 1.0);
+    return;
+  }
+  const double c = d1.dot(r);
+  if (e <= kEps) {
+    t = 0.0;
+    s = std::clamp(-c / a, 0.0, 1.0);
+    return;
+  }
+  const double b = d1.dot(d2);
+  const double den = a * e - b * b;  // >= 0
+  s = den > 1e-14 * a * e ? std::clamp((b * f - c * e) / den, 0.0, 1.0) : 0.0;
+  t = (b * s + f) / e;
+  if (t < 0.0) {
+    t = 0.0;
+    s = std::clamp(-c / a, 0.0, 1.0);
+  } else if (t > 1.0) {
+    t = 1.0;
+    s = std::clamp((b - c) / a, 0.0, 1.0);
+  }
+}
+
+namespace {
+
+// Any unit vector perpendicular to d (d != 0).
+Vec3 perpendicular(const Vec3& d) {
+  int m = 0;
+  for (int i = 1; i < 3; ++i)
+    if (std::abs(d[i]) < std::abs(d[m])) m = i;
+  return d.cross(Vec3::Unit(m)).normalized();
+}
+
+// Two closest core points pa, pb at distance |pb − pa|; radii ra, rb; fallback normal when the
+// cores meet.
+DistanceResult inflate(const Vec3& pa, const Vec3& pb, double ra, double rb, const Vec3& fallback) {
+  DistanceResult r;
+  const Vec3 d = pb - pa;
+  const double dn = d.norm();
+  r.normal = dn > 0.0 ? Vec3(d / dn) : fallback;
+  r.distance = dn - ra - rb;
+  r.point_a = pa + ra * r.normal;
+  r.point_b = pb - rb * r.normal;
+  return r;
+}
+
+// Core distance result (signed, witnesses on the cores) plus margins.
+DistanceResult addMargins(DistanceResult r, double ra, double rb) {
+  r.distance -= ra + rb;
+  r.point_a += ra * r.normal;
+  r.point_b -= rb * r.normal;
+  return r;
+}
+
+// Point p (as A) against a box (as B).
+DistanceResult pointBox(const Vec3& p, const Box& box) {
+  const Vec3 h = 0.5 * box.size;
+  const Vec3 q = box.rotation.transpose() * (p - box.center);
+  const Vec3 clamped = q.cwiseMax(-h).cwiseMin(h);
+  DistanceResult r;
+  r.point_a = p;
+  if (clamped != q) {  // outside
+    const Vec3 d = box.rotation * (clamped - q);
+    r.distance = d.norm();
+    r.normal = d / r.distance;
+    r.point_b = box.center + box.rotation * clamped;
+    return r;
+  }
+  int axis = 0;
+  double gap = h[0] - std::abs(q[0]);
+  for (int i = 1; i < 3; ++i) {
+    const double g = h[i] - std::abs(q[i]);
+    if (g < gap) {
+      gap = g;
+      axis = i;
+    }
+  }
+  const double sign = q[axis] >= 0.0 ? 1.0 : -1.0;
+  Vec3 face = q;
+  face[axis] = sign * h[axis];
+  r.point_b = box.center + box.rotation * face;
+  r.distance = -gap;
+  // B must move toward −(outward face normal) to push the point out through that face.
+  r.normal = -sign * box.rotation.col(axis);
+  return r;
+}
+
+// Point p (as A) against a cylinder (as B).
+DistanceResult pointCylinder(const Vec3& p, const Cylinder& cyl) {
+  const Vec3 rel = p - cyl.center;
+  const double z = rel.dot(cyl.axis);
+  const Vec3 rho = rel - z * cyl.axis;
+  const double rn = rho.norm();
+  const double hh = 0.5 * cyl.height;
+  const Vec3 radial = rn > 0.0 ? Vec3(rho / rn) : perpendicular(cyl.axis);
+  const double sz = z >= 0.0 ? 1.0 : -1.0;
+  DistanceResult r;
+  r.point_a = p;
+  if (std::abs(z) <= hh && rn <= cyl.radius) {  // inside (or on the surface)
+    const double side = cyl.radius - rn, cap = hh - std::abs(z);
+    if (side < cap) {
+      r.point_b = cyl.center + z * cyl.axis + cyl.radius * radial;
+      r.distance = -side;
+      r.normal = -radial;
+    } else {
+      r.point_b = p + cap * sz * cyl.axis;
+      r.distance = -cap;
+      r.normal = -sz * cyl.axis;
+    }
+    return r;
+  }
+  const double zc = std::clamp(z, -hh, hh);
+  const double rc = std::min(rn, cyl.radius);
+  r.point_b = cyl.center + zc * cyl.axis + rc * radial;
+  const Vec3 d = r.point_b - p;
+  r.distance = d.norm();
+  r.normal = d / r.distance;
+  return r;
+}
+
+// Any non-half-space shape (as A) against a half-space (as B).
+DistanceResult againstHalfSpace(const Core& k, const HalfSpace& h) {
+  const Vec3 s = detail::support(k, -h.normal) - k.margin * h.normal;
+  DistanceResult r;
+  r.distance = h.normal.dot(s - h.point);
+  r.point_a = s;
+  r.point_b = s - r.distance * h.normal;
+  r.normal = -h.normal;
+  return r;
+}
+
+DistanceResult halfSpaces(const HalfSpace& a, const HalfSpace& b) {
+  DistanceResult r;
+  if (a.normal.dot(b.normal) > -1.0 + 1e-12) {
+    r.distance = -std::numeric_limits<double>::infinity();
+    r.normal = a.normal;
+    r.point_a = a.point;
+    r.point_b = b.point;
+    return r;
+  }
+  // Opposite normals: A = {n·(x − pa) <= 0}, B = {n·(x − pb) >= 0} with n = a.normal.
+  r.distance = a.normal.dot(b.point - a.point);
+  r.normal = a.normal;
+  r.point_a = a.point;
+  r.point_b = a.point + r.distance * a.normal;
+  return r;
+}
+
+// Pairs with A's kind <= B's kind (ShapeKind order), B not a half-space.
+DistanceResult ordered(const Shape& a, const Shape& b) {
+  const ShapeKind ka = kindOf(a), kb = kindOf(b);
+  if (ka == ShapeKind::sphere) {
+    const Sphere& s = std::get<Sphere>(a);
+    switch (kb) {
+      case ShapeKind::sphere: {
+        const Sphere& t = std::get<Sphere>(b);
+        return inflate(s.center, t.center, s.radius, t.radius, Vec3::UnitX());
+      }
+      case ShapeKind::capsule: {
+        const Capsule& c = std::get<Capsule>(b);
+        const Vec3 ab = c.b - c.a;
+        const double den = ab.squaredNorm();
+        const double t = den > 0.0 ? std::clamp((s.center - c.a).dot(ab) / den, 0.0, 1.0) : 0.0;
+        return inflate(s.center, c.a + t * ab, s.radius, c.radius,
+                       den > 0.0 ? perpendicular(ab) : Vec3(Vec3::UnitX()));
+      }
+      case ShapeKind::box: return addMargins(pointBox(s.center, std::get<Box>(b)), s.radius, 0.0);
+      case ShapeKind::cylinder:
+        return addMargins(pointCylinder(s.center, std::get<Cylinder>(b)), s.radius, 0.0);
+      default: break;
+    }
+  }
+  if (ka == ShapeKind::capsule && kb == ShapeKind::capsule) {
+    const Capsule& c = std::get<Capsule>(a);
+    const Capsule& e = std::get<Capsule>(b);
+    double s, t;
+    closestSegmentSegment(c.a, c.b, e.a, e.b, s, t);
+    const Vec3 u = c.b - c.a, w = e.b - e.a;
+    const Vec3 x = u.cross(w);
+    const Vec3 fallback = x.norm() > 1e-12 * u.norm() * w.norm() ? Vec3(x.normalized())
+                                                                 : perpendicular(u);
+    return inflate(c.a + s * u, e.a + t * w, c.radius, e.radius, fallback);
+  }
+  const Core ca = detail::coreOf(a), cb = detail::coreOf(b);
+  return addMargins(detail::coreDistance(ca, cb), ca.margin, cb.margin);
+}
+
+// The sort order for dispatch: sphere, capsule, box, cylinder (closed forms first).
+int rank(ShapeKind k) {
+  switch (k) {
+    case ShapeKind::sphere: return 0;
+    case ShapeKind::capsule: return 1;
+    case ShapeKind::box: return 2;
+    case ShapeKind::cylinder: return 3;
+    case ShapeKind::halfspace: return 4;
+  }
+  return 5;
+}
+
+}  // namespace
+
+DistanceResult signedDistance(const Shape& a, const Shape& b) {
+  const ShapeKind ka = kindOf(a), kb = kindOf(b);
+  if (ka == ShapeKind::halfspace && kb == ShapeKind::halfspace)
+    return halfSpaces(std::get<HalfSpace>(a), std::get<HalfSpace>(b));
+  if (kb == ShapeKind::halfspace) return againstHalfSpace(detail::coreOf(a), std::get<HalfSpace>(b));
+  if (ka == ShapeKind::halfspace)
+    return swapped(againstHalfSpace(detail::coreOf(b), std::get<HalfSpace>(a)));
+  if (rank(ka) <= rank(kb)) return ordered(a, b);
+  return swapped(ordered(b, a));
+}
+
+}  // namespace impnav::geometry

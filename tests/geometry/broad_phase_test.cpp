@@ -1,0 +1,110 @@
+// The broad phase never skips a pair within range: against brute force (signedDistance of every
+// pair) on seeded random scenes of link shapes posed by random transforms and obstacles of every
+// kind, half-spaces included.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "geometry/fcl_oracle.hpp"
+#include "impnav/geometry/broad_phase.hpp"
+#include "impnav/geometry/distance.hpp"
+#include "support/alloc_counter.hpp"
+#include "support/random_states.hpp"
+
+namespace impnav::geometry {
+namespace {
+
+using testsupport::ShapeSampler;
+
+LinkShape randomLinkShape(ShapeSampler& rnd) {
+  const int k = static_cast<int>(rnd.uniform(0.0, 4.0)) % 4;
+  const Shape s = rnd.shape(static_cast<ShapeKind>(k), 0.1);
+  return std::visit(
+      [](const auto& v) -> LinkShape {
+        if constexpr (std::is_same_v<std::decay_t<decltype(v)>, HalfSpace>) return Sphere{};
+        else return v;
+      },
+      s);
+}
+
+TEST(BroadPhase, BoundIsALowerBoundOfTheDistance) {
+  ShapeSampler rnd(impnav::testsupport::testSeed());
+  for (int k = 0; k < 20000; ++k) {
+    const Shape a = rnd.shape(static_cast<ShapeKind>(k % 4));
+    const Shape b = rnd.shape(static_cast<ShapeKind>((k / 4) % 5));
+    const double d = signedDistance(a, b).distance;
+    EXPECT_LE(boundDistance(boundOf(a), boundOf(b)), d + 1e-12) << "#" << k;
+  }
+}
+
+TEST(BroadPhase, NeverSkipsAPairWithinRange) {
+  ShapeSampler rnd(impnav::testsupport::testSeed() + 1);
+  constexpr int kLinks = 10, kObstacles = 100;
+  std::size_t skipped = 0, total = 0;
+  for (int scene = 0; scene < 50; ++scene) {
+    const double range = rnd.uniform(0.0, 0.2);
+    std::vector<LinkShape> links;
+    std::vector<Bound> local, world_bounds;
+    std::vector<Shape> link_world;
+    for (int i = 0; i < kLinks; ++i) {
+      links.push_back(randomLinkShape(rnd));
+      local.push_back(boundOf(links.back()));
+      const RigidTransform x{rnd.rotation(), rnd.point(0.5)};
+      link_world.push_back(posed(links.back(), x));
+      world_bounds.push_back(moved(local.back(), x));
+    }
+    std::vector<Shape> obstacles;
+    std::vector<Bound> ob;
+    for (int j = 0; j < kObstacles; ++j) {
+      const auto kind = static_cast<ShapeKind>(j % 5);
+      obstacles.push_back(rnd.shape(kind, 1.0));
+      ob.push_back(boundOf(obstacles.back()));
+    }
+    std::vector<CandidatePair> out(kLinks * kObstacles);
+    const std::size_t n = candidatePairs(world_bounds, ob, range, out);
+    ASSERT_LE(n, out.size());
+    std::vector<char> listed(kLinks * kObstacles, 0);
+    for (std::size_t q = 0; q < n; ++q) listed[out[q].link * kObstacles + out[q].obstacle] = 1;
+    for (int i = 0; i < kLinks; ++i) {
+      for (int j = 0; j < kObstacles; ++j) {
+        ++total;
+        const double d = signedDistance(link_world[i], obstacles[j]).distance;
+        if (!listed[i * kObstacles + j]) {
+          ++skipped;
+          EXPECT_GT(d, range) << "scene " << scene << " link " << i << " obstacle " << j;
+        }
+      }
+    }
+    // The moved bound equals the bound of the posed shape (same centre, same radius).
+    for (int i = 0; i < kLinks; ++i) {
+      const Bound direct = boundOf(link_world[i]);
+      EXPECT_LE((direct.center - world_bounds[i].center).norm(), 1e-12);
+      EXPECT_NEAR(direct.radius, world_bounds[i].radius, 1e-12);
+    }
+  }
+  // The broad phase does skip: most random pairs are far apart.
+  EXPECT_GT(skipped, total / 2);
+}
+
+TEST(BroadPhase, ReportsHowManyPairsWhenTheBufferIsShortAndAllocatesNothing) {
+  std::vector<Bound> links(3), obstacles(4);  // all at the origin, radius 0: all within range
+  std::vector<CandidatePair> out(5);
+  std::size_t n = 0;
+  EXPECT_EQ(impnav::testsupport::countAllocations([&] { n = candidatePairs(links, obstacles, 0.1, out); }),
+            0u);
+  EXPECT_EQ(n, 12u);
+  EXPECT_EQ(out[4].link, 1);
+  EXPECT_EQ(out[4].obstacle, 0);
+}
+
+TEST(BroadPhase, HalfSpaceBoundIsExact) {
+  const Bound plane = boundOf(Shape(HalfSpace{Vec3(0, 0, 0.1), Vec3::UnitZ()}));
+  const Bound ball = boundOf(Shape(Sphere{Vec3(0.3, 0.2, 0.5), 0.1}));
+  EXPECT_NEAR(boundDistance(ball, plane), 0.3, 1e-15);
+  EXPECT_TRUE(mayBeWithin(ball, plane, 0.3 + 1e-12));
+  EXPECT_FALSE(mayBeWithin(ball, plane, 0.299));
+  EXPECT_FALSE(mayBeWithin(plane, ball, 0.299));
+}
+
+}  // namespace
+}  // namespace impnav::geometry
