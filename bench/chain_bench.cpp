@@ -7,6 +7,9 @@
 //   BM_MjStep_panda            one mj_step (semi-implicit Euler), from the same state each time
 //   BM_ChainImpedance_panda    the control step alone (control/chain_impedance.hpp: Λ, null space)
 //   BM_ClosedLoopStep_panda    control step + plant q̈ + semi-implicit Euler, no obstacles
+//   BM_ClosedLoopStep_panda_shared   the same with the plant = the controller's model, so the
+//                              plant's q̈ reuses the controller's M factor and bias
+//                              (chainAccelerationFromTerms)
 //
 // Setup checks that MuJoCo's q̈ equals impnav's at the benchmark state (relative 1e-6; MuJoCo
 // diagonalises the full tensors), else the benchmark reports an error instead of a time.
@@ -142,6 +145,27 @@ void BM_ClosedLoopStep_panda(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ClosedLoopStep_panda);
+
+void BM_ClosedLoopStep_panda_shared(benchmark::State& state) {
+  const Chain arm = loadBundledArm("panda");
+  ChainImpedanceData c = makeChainImpedanceData(arm);
+  ChainImpedanceParams p;
+  PandaState s;
+  p.posture = s.q;
+  p.nullspace_stiffness = 2.0;
+  const ChainTarget t = pandaTarget();
+  for (auto _ : state) {
+    ChainVec q = s.q, qd = s.qd;
+    benchmark::DoNotOptimize(q);
+    chainImpedanceTorque(arm, p, c, q, qd, t);
+    chainAccelerationFromTerms(arm, c.model, qd, c.tau);
+    qd += kBenchDt * c.model.qdd;
+    q += kBenchDt * qd;
+    benchmark::DoNotOptimize(q);
+    benchmark::DoNotOptimize(qd);
+  }
+}
+BENCHMARK(BM_ClosedLoopStep_panda_shared);
 
 }  // namespace
 }  // namespace impnav::bench

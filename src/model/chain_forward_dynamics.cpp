@@ -30,6 +30,17 @@ void chainForwardDynamics(const Chain& chain, ChainData& d, const ChainVec& q, c
   d.llt.solveInPlace(d.qdd);
 }
 
+void chainAccelerationFromTerms(const Chain& chain, ChainData& d, const ChainVec& qd,
+                                const ChainVec& tau) {
+  chainFriction(chain, qd, d.qdd);
+  d.qdd = tau - d.bias - d.qdd;
+  if (d.llt.info() != Eigen::Success) {
+    d.qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
+  d.llt.solveInPlace(d.qdd);
+}
+
 double chainEnergy(const Chain& chain, ChainData& d, const ChainVec& q, const ChainVec& qd) {
   chainKinematics(chain, d, q);
   chainMassMatrix(chain, d);

@@ -131,6 +131,28 @@ TEST(ChainForwardDynamics, Elbow3UrdfEqualsBuiltInElbow3) {
   }
 }
 
+TEST(ChainForwardDynamics, AccelerationFromTermsEqualsForwardDynamics) {
+  std::mt19937 rng(12);
+  for (int dof = 2; dof <= 7; ++dof) {
+    RandomArm arm = randomArm(rng, dof);
+    Chain c = loadUrdfString(urdfOf(arm), "random.urdf", optionsOf(arm));
+    for (int i = 0; i < dof; ++i) {
+      c.joints[i].viscous = 0.2;
+      c.joints[i].coulomb = 0.1;
+    }
+    ChainData a = makeChainData(c), b = makeChainData(c);
+    const ChainVec q = chainVec(randomQ(rng, arm)), qd = chainVec(randomQ(rng, arm)),
+                   tau = chainVec(randomQ(rng, arm));
+    chainForwardDynamics(c, a, q, qd, tau);
+    chainKinematics(c, b, q);
+    chainMassMatrix(c, b);
+    chainBias(c, b, qd);
+    b.llt.compute(b.M);
+    chainAccelerationFromTerms(c, b, qd, tau);
+    EXPECT_LT((a.qdd - b.qdd).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + a.qdd.cwiseAbs().maxCoeff()));
+  }
+}
+
 TEST(ChainForwardDynamics, NoAlgorithmAllocates) {
   std::mt19937 rng(8);
   const RandomArm arm = randomArm(rng, 7);
@@ -149,6 +171,7 @@ TEST(ChainForwardDynamics, NoAlgorithmAllocates) {
       chainInverseDynamics(c, d, qd, tau, out);
       chainFriction(c, qd, out);
       chainForwardDynamics(c, d, q, qd, tau);
+      chainAccelerationFromTerms(c, d, qd, tau);
       out[0] += chainEnergy(c, d, q, qd);
     }
   });

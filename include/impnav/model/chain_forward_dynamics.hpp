@@ -14,6 +14,12 @@ void chainFriction(const Chain& chain, const ChainVec& qd, ChainVec& tau_f);
 void chainForwardDynamics(const Chain& chain, ChainData& data, const ChainVec& q,
                           const ChainVec& qd, const ChainVec& tau);
 
+// q̈ = M⁻¹ (τ − bias − friction) from terms already in `data` at (q, q̇): data.bias and the
+// Cholesky factor data.llt of data.M (as chainForwardDynamics or the chain impedance controller
+// leave them), e.g. for a plant that is the controller's own model. Writes data.qdd.
+void chainAccelerationFromTerms(const Chain& chain, ChainData& data, const ChainVec& qd,
+                                const ChainVec& tau);
+
 // Kinetic + potential energy ½ q̇ᵀ M q̇ − Σ m_i g · c_i [J] at (q, q̇); overwrites data's
 // kinematics and M.
 double chainEnergy(const Chain& chain, ChainData& data, const ChainVec& q, const ChainVec& qd);
