@@ -11,7 +11,10 @@ namespace impnav {
 namespace {
 
 [[noreturn]] void fail(const Chain& chain, const std::string& what) {
-  throw Error(chain.source.empty() ? what : fmt::format("{}: {}", chain.source, what));
+  std::string m = chain.source.empty() ? what : fmt::format("{}: {}", chain.source, what);
+  for (char& c : m)
+    if (static_cast<unsigned char>(c) < 32 || c == 127) c = '?';  // names come from files
+  throw Error(m);
 }
 
 Mat3 shiftInertia(double mass, const Vec3& d) {

@@ -13,8 +13,12 @@
 namespace impnav {
 namespace {
 
+// Names come from the file: a control byte in one must not break the one-line message.
 [[noreturn]] void fail(const LinkTree& t, const std::string& what) {
-  throw Error(fmt::format("{}: {}", t.source, what));
+  std::string m = fmt::format("{}: {}", t.source, what);
+  for (char& c : m)
+    if (static_cast<unsigned char>(c) < 32 || c == 127) c = '?';
+  throw Error(m);
 }
 
 std::string vecText(const Vec3& v) { return fmt::format("({:g}, {:g}, {:g})", v.x(), v.y(), v.z()); }

@@ -32,7 +32,7 @@ std::string oneLine(const char* text) {
     if (c == '\n' || c == '\r') {
       if (!out.empty() && out.back() != ' ') out += "; ";
     } else {
-      out += c;
+      out += (static_cast<unsigned char>(c) < 32 || c == 127) ? '?' : c;
     }
   }
   while (!out.empty() && (out.back() == ' ' || out.back() == ';')) out.pop_back();

@@ -41,9 +41,13 @@ std::mutex& parserMutex() {
   return m;
 }
 
+// One printable line: newlines and tabs become spaces, any other control byte '?' (a file's
+// bytes may end up in urdfdom's message).
 std::string oneLine(std::string s) {
-  for (char& c : s)
+  for (char& c : s) {
     if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+    else if (static_cast<unsigned char>(c) < 32 || c == 127) c = '?';
+  }
   while (!s.empty() && s.back() == ' ') s.pop_back();
   return s;
 }

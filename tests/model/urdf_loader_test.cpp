@@ -49,7 +49,8 @@ std::string errorOf(const std::string& text, const ChainOptions& options = {}) {
   } catch (const Error& e) {
     const std::string m = e.what();
     EXPECT_EQ(m.rfind("arm.urdf: ", 0), 0u) << m;
-    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    for (char ch : m)
+      EXPECT_FALSE(static_cast<unsigned char>(ch) < 32 || ch == 127) << "control byte in: " << m;
     return m;
   }
   ADD_FAILURE() << "no error for:\n" << text;
@@ -74,6 +75,18 @@ TEST(UrdfLoader, GoodArmLoads) {
 TEST(UrdfLoader, NotXml) {
   EXPECT_HAS(errorOf("this is not xml <<<"), "not a valid URDF");
   EXPECT_HAS(errorOf("<mujoco/>"), "not a valid URDF");
+}
+
+TEST(UrdfLoader, ControlBytesFromTheFileDoNotReachTheMessage) {
+  // found by fuzz_urdf: urdfdom quotes the bad number, control byte and all
+  Parts p;
+  p.joint1_origin = std::string("0 0 0.1\x01");
+  EXPECT_HAS(errorOf(urdf(p)), "not a valid URDF");
+  Parts q;
+  q.joint1_axis = "0 0 0";
+  std::string text = urdf(q);
+  text.replace(text.find("name=\"j1\""), 9, "name=\"j\x02\"");
+  EXPECT_HAS(errorOf(text), "joint 'j?': axis is zero");
 }
 
 TEST(UrdfLoader, NoSuchToolLinkListsTheLinks) {
