@@ -12,5 +12,5 @@ cmake --preset asan
 cmake --build --preset asan -j"$(nproc)"
 ctest --preset asan -j"$(nproc)"
 cmake --preset fuzz
-cmake --build --preset fuzz -j"$(nproc)" --target fuzz_scenario fuzz_inspect_line
+cmake --build --preset fuzz -j"$(nproc)" --target fuzz_scenario fuzz_inspect_line fuzz_urdf
 fuzz/run.sh 10
