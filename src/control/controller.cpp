@@ -9,6 +9,7 @@
 #include "impnav/control/repulsion.hpp"
 #include "impnav/control/rescaling.hpp"
 #include "impnav/control/singularity.hpp"
+#include "impnav/control/singularity_escape.hpp"
 #include "impnav/model/dynamics.hpp"
 #include "impnav/model/inverse_kinematics.hpp"
 #include "impnav/model/kinematics.hpp"
@@ -111,7 +112,7 @@ ControlOutput<N> controlStep(const Model<N>& model, const ControllerParams& p,
       // Attraction and repulsion off; the tangential force and the damper B Ẋ (Fortran R3DC3).
       const Vec<N> dir = navigationDirection<N>(out.sensed.normal, state.nav);
       double magnitude = p.navigation.gain;
-      if constexpr (N == 2) {
+      if constexpr (navigationScheme<N>() == NavigationScheme::circular) {
         // CNS (4.5.1): Kc |Rom| / R, Rom from the closest point to the tool.
         const double range = p.repulsion.enabled ? p.repulsion.range : 1.0;
         magnitude *= std::max(out.sensed.distance, 0.0) / range;
@@ -125,18 +126,7 @@ ControlOutput<N> controlStep(const Model<N>& model, const ControllerParams& p,
     if (Jinv.damped()) out.flags |= kFlagSingular;
     const DecouplingTorque<N> dec = decouplingTorque<N>(terms, Jinv, p.compensation, arm, qd, F);
     tau_force = dec.force_part;
-    if (Jinv.damped() && p.singularity.escape) {
-      const Vec<N> grad = detJacobianGradient<N>(q, [&](const Vec<N>& qq) { return toolJacobian(model, qq); });
-      const double gn = grad.norm();
-      double reach = 0.0;
-      for (const auto& link : arm.links) reach += link.length;
-      if (gn > 0.0 && reach > 0.0) {
-        const double fade = 1.0 - Jinv.sigma_min / p.singularity.threshold;
-        const Vec<N> qdd_escape = (fade * F.norm() / reach / gn) * grad;
-        const double s = p.compensation.inertia_identity ? 1.0 : p.compensation.inertia_scale;
-        tau_force += s * (terms.M * qdd_escape);
-      }
-    }
+    addSingularityEscape<N>(model, p, Jinv, terms.M, q, F, tau_force);
     tau_bias = dec.bias_part + damper;
     out.force = F;
   }

@@ -5,23 +5,26 @@ namespace impnav::scenario_io {
 
 namespace {
 
+// The built-in arm of that name (robot.model), whose number of joints the caller chose by it.
 template <int N>
-ArmParameters<N> builtinArm() {
-  if constexpr (N == 3)
-    return elbow3Parameters();
-  else
-    return planar2Parameters();
+ArmParameters<N> builtinArm(const std::string& model) {
+  if constexpr (N == 3) {
+    if (model == "elbow3") return elbow3Parameters();
+  } else if constexpr (N == 2) {
+    if (model == "planar2") return planar2Parameters();
+  }
+  throw Error(fmt::format("robot.model: no built-in arm '{}' with {} joints", model, N));
 }
 
 }  // namespace
 
 template <int N>
 ArmParameters<N> parseRobot(const Reader& r, const Map& robot, const std::string& model) {
-  ArmParameters<N> p = builtinArm<N>();
+  ArmParameters<N> p = builtinArm<N>(model);
   const ArmParameters<N> builtin = p;
 
   if (auto v = robot.get("base_height")) {
-    if constexpr (N == 3)
+    if (p.kind == ArmKind::elbow3)
       p.base_height = r.number(*v, Domain::nonnegative);
     else
       r.fail(*v, "only elbow3 has a base height (L1); planar2's link lengths are "
@@ -40,7 +43,7 @@ ArmParameters<N> parseRobot(const Reader& r, const Map& robot, const std::string
       LinkParameters& l = p.links[i];
       const LinkParameters& d = builtin.links[i];
       if (auto x = link.get("length")) {
-        if (N == 3 && i == 0)
+        if (p.kind == ArmKind::elbow3 && i == 0)
           r.fail(*x, "elbow3's first link is the vertical base link; its height is "
                      "robot.base_height");
         l.length = r.number(*x, Domain::positive);

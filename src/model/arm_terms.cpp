@@ -7,8 +7,9 @@
 //   C(q, q̇) q̇   from the Christoffel symbols of M:
 //                 (C q̇)_i = Σ_jk (∂M_ij/∂q_k − ½ ∂M_jk/∂q_i) q̇_j q̇_k;
 //   G(q)        = ∂V/∂q with V = −Σ m_k g·p_k (p_k the COM in the base frame, g any vector).
-// Every parameter is read from the Model at run time (so a controller's scaled copy of a model
-// stays exact); only the structure is fixed, checked once by hasClosedForm.
+// Every parameter is read from the Model at run time (so a scenario's overrides of lengths,
+// masses and inertias stay exact); only the structure is fixed, found once by structureOf and
+// kept in Model::structure, which chooses the kernel.
 #include "impnav/model/arm_terms.hpp"
 
 #include <cmath>
@@ -274,14 +275,25 @@ bool planar2Structure(const Model<2>& m) {
 
 }  // namespace
 
+// The closed-form kernels are written for their arm's number of joints; which one runs is the
+// model's structure (data). `if constexpr` below only keeps a 3-joint kernel from being compiled
+// for a 2-joint model and the other way round.
+template <int N>
+ArmStructure structureOf(const Model<N>& model) {
+  for (int i = 0; i < N; ++i)
+    if (!onXAxis(model.body_com[i]) || !isDiagonal(model.body_inertia[i]))
+      return ArmStructure::general;
+  if constexpr (N == 3) {
+    if (elbow3Structure(model)) return ArmStructure::elbow3;
+  } else if constexpr (N == 2) {
+    if (planar2Structure(model)) return ArmStructure::planar2;
+  }
+  return ArmStructure::general;
+}
+
 template <int N>
 bool hasClosedForm(const Model<N>& model) {
-  for (int i = 0; i < N; ++i)
-    if (!onXAxis(model.body_com[i]) || !isDiagonal(model.body_inertia[i])) return false;
-  if constexpr (N == 3)
-    return elbow3Structure(model);
-  else
-    return planar2Structure(model);
+  return structureOf(model) != ArmStructure::general;
 }
 
 template <int N>
@@ -299,33 +311,41 @@ void computeArmTermsGeneric(const Model<N>& model, const Vec<N>& q, const Vec<N>
 
 template <int N>
 void computeArmTerms(const Model<N>& model, const Vec<N>& q, const Vec<N>& qd, ArmTerms<N>& out) {
-  if (!model.closed_form) {
-    computeArmTermsGeneric(model, q, qd, out);
-    return;
+  if (model.closed_form) {
+    if constexpr (N == 3) {
+      if (model.structure == ArmStructure::elbow3) return elbow3Terms(model, q, qd, out);
+    } else if constexpr (N == 2) {
+      if (model.structure == ArmStructure::planar2) return planar2Terms(model, q, qd, out);
+    }
   }
-  if constexpr (N == 3)
-    elbow3Terms(model, q, qd, out);
-  else
-    planar2Terms(model, q, qd, out);
+  computeArmTermsGeneric(model, q, qd, out);
 }
 
 template <int N>
 Vec<N> forwardDynamicsFast(const Model<N>& model, const Vec<N>& q, const Vec<N>& qd,
                            const Vec<N>& tau) {
-  if (!model.closed_form) return forwardDynamics(model, q, qd, tau);
-  if constexpr (N == 3)
-    return elbow3ForwardDynamics(model, q, qd, tau);
-  else
-    return planar2ForwardDynamics(model, q, qd, tau);
+  if (model.closed_form) {
+    if constexpr (N == 3) {
+      if (model.structure == ArmStructure::elbow3)
+        return elbow3ForwardDynamics(model, q, qd, tau);
+    } else if constexpr (N == 2) {
+      if (model.structure == ArmStructure::planar2)
+        return planar2ForwardDynamics(model, q, qd, tau);
+    }
+  }
+  return forwardDynamics(model, q, qd, tau);
 }
 
 template <int N>
 Vec<N> solveMassMatrix(const Model<N>& model, const Mat<N>& M, const Vec<N>& r) {
-  if (!model.closed_form) return M.llt().solve(r);
-  if constexpr (N == 3)
-    return elbow3Solve(M, r);
-  else
-    return planar2Solve(M, r);
+  if (model.closed_form) {
+    if constexpr (N == 3) {
+      if (model.structure == ArmStructure::elbow3) return elbow3Solve(M, r);
+    } else if constexpr (N == 2) {
+      if (model.structure == ArmStructure::planar2) return planar2Solve(M, r);
+    }
+  }
+  return M.llt().solve(r);
 }
 
 template <int N>
@@ -338,6 +358,7 @@ Vec<N> accelerationFromTerms(const Model<N>& model, const ArmTerms<N>& terms, co
 
 #define IMPNAV_INSTANTIATE(N)                                                                     \
   template bool hasClosedForm(const Model<N>&);                                                   \
+  template ArmStructure structureOf(const Model<N>&);                                             \
   template void computeArmTerms(const Model<N>&, const Vec<N>&, const Vec<N>&, ArmTerms<N>&);     \
   template void computeArmTermsGeneric(const Model<N>&, const Vec<N>&, const Vec<N>&,             \
                                        ArmTerms<N>&);                                             \

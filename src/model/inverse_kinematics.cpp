@@ -40,13 +40,23 @@ template <int N>
 bool inverseKinematicsUnchecked(const Model<N>& model, const Vec<N>& x, Vec<N>& q) {
   if (!x.allFinite()) return false;
   const auto& p = model.params;
-  if constexpr (N == 3) {
-    const double r = std::hypot(x[0], x[1]);
-    q[0] = r > 0.0 ? std::atan2(x[1], x[0]) : 0.0;
-    return twoLink(r, x[2] - p.base_height, p.links[1].length, p.links[2].length, -1.0, q[1], q[2]);
-  } else {
-    return twoLink(x[0], x[1], p.links[0].length, p.links[1].length, +1.0, q[0], q[1]);
+  // The closed form of the arm the model is (its kind); `if constexpr` only keeps each from
+  // being compiled for the other's number of joints.
+  switch (p.kind) {
+    case ArmKind::elbow3:
+      if constexpr (N == 3) {
+        const double r = std::hypot(x[0], x[1]);
+        q[0] = r > 0.0 ? std::atan2(x[1], x[0]) : 0.0;
+        return twoLink(r, x[2] - p.base_height, p.links[1].length, p.links[2].length, -1.0, q[1],
+                       q[2]);
+      }
+      break;
+    case ArmKind::planar2:
+      if constexpr (N == 2)
+        return twoLink(x[0], x[1], p.links[0].length, p.links[1].length, +1.0, q[0], q[1]);
+      break;
   }
+  return false;
 }
 
 template <int N>

@@ -26,6 +26,23 @@ Mat3 rotX(double a) {
   return R;
 }
 
+// Craig's DH table of A.1.1: frame 1 at (0, 0, L1) turning about z0; frame 2 turned +90 deg
+// about x1 (so z2 = -y1 and a positive q2 raises the arm); frame 3 at L2 along x2.
+void elbow3Chain(const ArmParameters<3>& p, Model<3>& m) {
+  m.joint_origin[0] = Vec3(0.0, 0.0, p.base_height);
+  m.joint_rotation[1] = rotX(kPi / 2.0);
+  m.joint_rotation[1](1, 1) = 0.0;  // exact zeros instead of cos(pi/2) ~ 6e-17
+  m.joint_rotation[1](2, 2) = 0.0;
+  m.joint_origin[2] = Vec3(p.links[1].length, 0.0, 0.0);
+  m.tool = Vec3(p.links[2].length, 0.0, 0.0);
+}
+
+// Two joints about parallel z axes in the base plane.
+void planar2Chain(const ArmParameters<2>& p, Model<2>& m) {
+  m.joint_origin[1] = Vec3(p.links[0].length, 0.0, 0.0);
+  m.tool = Vec3(p.links[1].length, 0.0, 0.0);
+}
+
 }  // namespace
 
 template <int N>
@@ -82,20 +99,20 @@ Model<N> buildModel(const ArmParameters<N>& p) {
     m.body_com[i] = Vec3(p.links[i].com, 0.0, 0.0);
     m.body_inertia[i] = p.links[i].inertia.asDiagonal();
   }
-  if constexpr (N == 3) {
-    if (p.kind != ArmKind::elbow3) throw Error("a 3-joint arm must be elbow3");
-    // Craig's DH table of A.1.1: frame 1 at (0, 0, L1) turning about z0; frame 2 turned +90 deg
-    // about x1 (so z2 = -y1 and a positive q2 raises the arm); frame 3 at L2 along x2.
-    m.joint_origin[0] = Vec3(0.0, 0.0, p.base_height);
-    m.joint_rotation[1] = rotX(kPi / 2.0);
-    m.joint_rotation[1](1, 1) = 0.0;  // exact zeros instead of cos(pi/2) ~ 6e-17
-    m.joint_rotation[1](2, 2) = 0.0;
-    m.joint_origin[2] = Vec3(p.links[1].length, 0.0, 0.0);
-    m.tool = Vec3(p.links[2].length, 0.0, 0.0);
-  } else {
-    if (p.kind != ArmKind::planar2) throw Error("a 2-joint arm must be planar2");
-    m.joint_origin[1] = Vec3(p.links[0].length, 0.0, 0.0);
-    m.tool = Vec3(p.links[1].length, 0.0, 0.0);
+  // The chain of the arm the parameters describe (its kind is data; a kernel for each kind).
+  switch (p.kind) {
+    case ArmKind::elbow3:
+      if constexpr (N == 3) {
+        elbow3Chain(p, m);
+        break;
+      }
+      throw Error(fmt::format("elbow3 has 3 joints; these parameters have {}", N));
+    case ArmKind::planar2:
+      if constexpr (N == 2) {
+        planar2Chain(p, m);
+        break;
+      }
+      throw Error(fmt::format("planar2 has 2 joints; these parameters have {}", N));
   }
   // Fold the payload (a point mass at the tool point) into the last body.
   if (p.payload > 0.0) {
@@ -111,7 +128,9 @@ Model<N> buildModel(const ArmParameters<N>& p) {
     m.body_mass[k] = mt;
     m.body_com[k] = c;
   }
-  m.closed_form = hasClosedForm(m);
+  m.structure = structureOf(m);
+  m.closed_form = m.structure != ArmStructure::general;
+  for (const LinkParameters& link : p.links) m.reach += link.length;
   return m;
 }
 

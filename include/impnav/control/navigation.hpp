@@ -61,6 +61,19 @@ bool lineOfSightClear(std::span<const Obstacle<N>> obstacles, const Vec<N>& a, c
   return true;
 }
 
+// The thesis' two navigation schemes. Which one applies is a property of the task space, not
+// of the arm: a tool moving in a plane (2 task coordinates) goes round circles, CNS (4.5.1: the
+// tangential force Kc |Rom| / R grows with the distance from the surface, the axis N0 is ±z);
+// one moving in space goes round spheres, SNS (4.5.2: a constant tangential force Kc about an
+// axis N0 chosen from V1 and V2).
+enum class NavigationScheme { circular, spherical };
+
+template <int N>
+constexpr NavigationScheme navigationScheme() {
+  static_assert(N == 2 || N == 3, "navigation: a task space of 2 or 3 coordinates");
+  return N == 2 ? NavigationScheme::circular : NavigationScheme::spherical;
+}
+
 namespace detail {
 template <int N>
 Vec3 lift(const Vec<N>& v) {
@@ -78,7 +91,8 @@ Vec3 navigationAxis(const Vec<N>& outward, const Vec<N>& to_target) {
   // "Straight behind": within ~3 deg (sin < 0.05) the side V2 x V1 points to is numerical drift,
   // not geometry, so the documented rule below decides instead.
   if (axis.norm() > 0.05 * v1.norm() * v2.norm()) return axis.normalized();
-  if constexpr (N == 2) return -Vec3::UnitZ();  // V1 x (-z) turns V1 by +90 deg: counter-clockwise
+  if constexpr (navigationScheme<N>() == NavigationScheme::circular)
+    return -Vec3::UnitZ();  // V1 x (-z) turns V1 by +90 deg: counter-clockwise
   // 3-D: the axis for which Vs = V1 x N0 is the tangent u nearest "up" (else +y): N0 = u x V1.
   Vec3 u = Vec3::UnitZ() - v1 * v1.dot(Vec3::UnitZ());
   if (u.norm() < 1e-6) u = Vec3::UnitY() - v1 * v1.dot(Vec3::UnitY());

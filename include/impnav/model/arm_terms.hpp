@@ -62,4 +62,8 @@ Vec<N> accelerationFromTerms(const Model<N>& model, const ArmTerms<N>& terms, co
 template <int N>
 bool hasClosedForm(const Model<N>& model);
 
+// The structure the chain has (ArmStructure::general when no closed form fits it).
+template <int N>
+ArmStructure structureOf(const Model<N>& model);
+
 }  // namespace impnav

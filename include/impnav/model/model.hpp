@@ -12,6 +12,16 @@
 
 namespace impnav {
 
+// The structure of a chain, which decides the kinematics and dynamics kernels that fit it
+// (arm_terms.hpp): the closed forms of the built-in arms for any parameters of their structure,
+// else the generic recursive algorithms. Set by buildModel from the chain itself, so that what
+// an arm is, is data of its Model, never its number of joints.
+enum class ArmStructure {
+  general,  // any serial chain of revolute joints: generic algorithms
+  planar2,  // two parallel z axes in the base plane (thesis A.2.3)
+  elbow3,   // a vertical base joint, then two parallel horizontal ones (thesis A.1.1)
+};
+
 template <int N>
 struct Model {
   static constexpr int dof = N;
@@ -30,10 +40,14 @@ struct Model {
   Vec3 tool = Vec3::Zero();              // tool point in frame N-1 [m]
   Vec3 gravity = Vec3::Zero();           // base frame [m/s^2]
 
-  // The chain has the structure of a built-in arm, so computeArmTerms may use its closed forms
-  // (arm_terms.hpp). Set by buildModel; recompute with hasClosedForm(model) after editing the
-  // joints or bodies of a built Model by hand.
+  // The structure of the chain (structureOf, arm_terms.hpp) and whether computeArmTerms uses its
+  // closed-form kernels. Set by buildModel; after editing the joints or bodies of a built Model
+  // by hand recompute both (closed_form = hasClosedForm(model)).
+  ArmStructure structure = ArmStructure::general;
   bool closed_form = false;
+
+  double reach = 0.0;  // sum of the link lengths [m]: the arm's reach from its shoulder, the
+                       // length scale of the singularity escape (control/singularity_escape.hpp)
 };
 
 // Checks the parameters (finite, positive masses and lengths, ordered limits, ...) and builds

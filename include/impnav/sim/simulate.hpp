@@ -1,7 +1,8 @@
 // The closed loop of one scenario: sense → control → actuators → dynamics → integrate → check.
 //
-// The plant is always the arm as specified (the scenario's `robot`); the controller runs on its
-// own copy of the model and compensates what `controller.compensation` says. Every step is
+// The plant is always the arm as specified (the scenario's `robot`); the controller uses that
+// same Model and compensates what `controller.compensation` says (the errors of its model,
+// e.g. a scaled inertia, are parameters of the controller, not a second Model). Every step is
 // checked: a state that stops being finite, or a joint rate beyond kMaxJointRate, ends the run
 // with status 3 and a reason; nothing non-finite is ever recorded.
 #pragma once
