@@ -134,8 +134,12 @@ AnyScenario parseScenario(const std::string& yaml_text, const std::string& origi
   }
 }
 
+std::string readScenarioFile(const std::filesystem::path& file) {
+  return yaml::readInputFile(file, "scenario file", kMaxFileBytes);
+}
+
 AnyScenario loadScenario(const std::filesystem::path& file) {
-  return parseScenario(yaml::readInputFile(file, "scenario file", kMaxFileBytes), file.string());
+  return parseScenario(readScenarioFile(file), file.string());
 }
 
 }  // namespace impnav

@@ -24,7 +24,7 @@ namespace {
 
 using sweep_detail::armOf;
 using sweep_detail::dumpYaml;
-using sweep_detail::stripScenarioMessage;
+using sweep_detail::scenarioProblem;
 using sweep_detail::toStd;
 
 constexpr int kStuckSamples = 40;  // records per stuck window (sweeps without --keep-runs)
@@ -98,11 +98,11 @@ void runAt(const Sweep::Impl& p, RunContext& ctx, std::size_t i, SweepOutcome& o
   std::optional<AnyScenario> sc;
   try {
     sc = parseScenario(dumpYaml(p.build(ctx.base, ctx.overlays, i)), origin);
-    if (armOf(*sc).dof != p.dof)
+    if (armOf(*sc).name != p.arm)
       throw Error("robot.model: a sweep runs one arm; this run's is another");
   } catch (const Error& e) {
     out.status = 2;
-    out.error = stripScenarioMessage(e.what(), origin);
+    out.error = scenarioProblem(e);
     return;
   } catch (const YAML::Exception& e) {
     out.status = 2;

@@ -8,6 +8,7 @@
 
 #include "impnav/core/error.hpp"
 #include "impnav/io/parse.hpp"
+#include "impnav/io/yaml_reader.hpp"
 #include "yaml_text.hpp"
 
 namespace impnav::sweep_detail {
@@ -85,14 +86,14 @@ YAML::Node nodeAt(YAML::Node root, const Path& path, std::size_t depth, bool cre
         else
           throw Error(fmt::format("{}: cannot set '{}': {} is {}, not a mapping",
                                   pathText(path, path.size()), s.key,
-                                  i ? pathText(path, i) : "the scenario", describe(cur)));
+                                  i ? pathText(path, i) : "the scenario", yaml::describe(cur)));
       }
       YAML::Node next = cur[s.key];
       cur.reset(next);
     } else {
       if (!cur.IsSequence())
         throw Error(fmt::format("{}: {} is {}, not a list", pathText(path, path.size()),
-                                pathText(path, i), describe(cur)));
+                                pathText(path, i), yaml::describe(cur)));
       if (static_cast<std::size_t>(s.index) >= cur.size())
         throw Error(fmt::format("{}: index {} is past the end of {} ({} item{})",
                                 pathText(path, path.size()), s.index, pathText(path, i),
@@ -114,7 +115,7 @@ void setAt(YAML::Node root, const Path& path, const YAML::Node& value) {
       else
         throw Error(fmt::format("{}: {} is {}, not a mapping", pathText(path, path.size()),
                                 path.size() > 1 ? pathText(path, path.size() - 1) : "the scenario",
-                                describe(parent)));
+                                yaml::describe(parent)));
     }
     parent[last.key] = value;
   } else {

@@ -63,9 +63,13 @@ YAML::Node Sweep::Impl::build(const YAML::Node& base, const std::vector<YAML::No
   auto apply = [&](const std::vector<Edit>& edits) {
     for (const Edit& e : edits) sweep_detail::setAt(n, e.path, sweep_detail::materialize(e));
   };
+  std::vector<Edit> edits;
   if (!scene_edits.empty()) apply(scene_edits[ix.s]);
-  apply(sample_edits[ix.r]);
-  apply(grid_edits[ix.g]);
+  sample(ix.r, &edits, nullptr);
+  apply(edits);
+  edits.clear();
+  gridPoint(ix.g, &edits, nullptr);
+  apply(edits);
   if (overlays[ix.v].IsMap()) sweep_detail::mergeInto(n, overlays[ix.v]);
   n["name"] = runName(run);
   return n;
@@ -79,9 +83,24 @@ std::vector<YAML::Node> Sweep::Impl::loadOverlays() const {
 
 std::vector<std::string> Sweep::Impl::parameterValues(std::size_t run) const {
   const Index ix = split(run);
-  std::vector<std::string> out = grid_cells[ix.g];
-  out.insert(out.end(), sample_cells[ix.r].begin(), sample_cells[ix.r].end());
+  std::vector<std::string> out;
+  gridPoint(ix.g, nullptr, &out);
+  sample(ix.r, nullptr, &out);
   return out;
+}
+
+void Sweep::Impl::gridPoint(std::size_t g, std::vector<Edit>* edits,
+                            std::vector<std::string>* cells) const {
+  std::vector<std::size_t> pick(grid.size());
+  for (std::size_t k = grid.size(); k-- > 0;) {  // the first key varies slowest
+    pick[k] = g % grid[k].values.size();
+    g /= grid[k].values.size();
+  }
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    const sweep_detail::SweptValue& v = grid[k].values[pick[k]];
+    if (edits) edits->push_back(Edit{grid[k].path, v.yaml, Edit::Shape::text, {}, 0});
+    if (cells) cells->insert(cells->end(), v.cells.begin(), v.cells.end());
+  }
 }
 
 // ---------------------------------------------------------------------------------------------

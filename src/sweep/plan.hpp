@@ -65,6 +65,30 @@ struct Columns {
 Columns columnsFor(const std::string& key, const std::vector<YAML::Node>& values);
 void appendCells(const Columns& c, const YAML::Node& v, std::vector<std::string>& cells);
 
+// A value a swept key takes, as the run's edit (YAML text) and as runs.csv cells.
+struct SweptValue {
+  std::string yaml;
+  std::vector<std::string> cells;
+};
+
+// A key under `grid:` and its values.
+struct GridKey {
+  Path path;
+  std::vector<SweptValue> values;
+};
+
+// A key under `random:` and its distribution. A sample's values are drawn when its runs are
+// built, sample i from its own stream (seed, sample, i): the plan holds no per-sample data, so a
+// sweep of millions of samples takes no memory for them.
+struct SampleKey {
+  std::string key;
+  Path path;
+  enum class Kind { uniform, log_uniform, choice } kind = Kind::uniform;
+  std::vector<double> lo, hi;        // uniform / log_uniform, per component
+  bool vector = false;               // [[lo...], [hi...]]: a list, one cell per component
+  std::vector<SweptValue> choices;   // choice
+};
+
 }  // namespace impnav::sweep_detail
 
 namespace impnav {
@@ -77,12 +101,16 @@ struct Sweep::Impl {
 
   std::string base_yaml;
   int dof = 3;
+  std::string arm;  // the arm's name (robot.model)
   bool target_is_map = false;
 
   std::vector<std::string> variant_names;
   std::vector<std::string> variant_yaml;   // overlays
-  std::vector<std::vector<sweep_detail::Edit>> grid_edits, sample_edits, scene_edits;
-  std::vector<std::vector<std::string>> grid_cells, sample_cells;
+  std::vector<sweep_detail::GridKey> grid;           // the first key varies slowest
+  std::size_t grid_points = 1;
+  std::vector<sweep_detail::SampleKey> sample_keys;  // in the SPEC's order
+  std::size_t sample_count = 1;
+  std::vector<std::vector<sweep_detail::Edit>> scene_edits;
   std::vector<std::string> columns;
   bool has_grid = false, has_random = false, has_scenes = false;
   std::vector<SweepScene> scenes;
@@ -90,8 +118,8 @@ struct Sweep::Impl {
   StuckCriterion stuck;
   double plan_s = 0.0;
 
-  std::size_t G() const { return grid_edits.size(); }
-  std::size_t R() const { return sample_edits.size(); }
+  std::size_t G() const { return grid_points; }
+  std::size_t R() const { return sample_count; }
   std::size_t S() const { return std::max<std::size_t>(scene_edits.size(), 1); }
   std::size_t V() const { return variant_names.size(); }
   std::size_t runs() const { return V() * G() * R() * S(); }
@@ -118,11 +146,15 @@ struct Sweep::Impl {
                    std::size_t run) const;
   std::vector<YAML::Node> loadOverlays() const;
   std::vector<std::string> parameterValues(std::size_t run) const;
+  // The edits and runs.csv cells of grid point g (plan.cpp) and of sample r (samples.cpp).
+  void gridPoint(std::size_t g, std::vector<sweep_detail::Edit>* edits,
+                 std::vector<std::string>* cells) const;
+  void sample(std::size_t r, std::vector<sweep_detail::Edit>* edits,
+              std::vector<std::string>* cells) const;
 
   // runs.csv (outputs.cpp): the header line, and one run's row.
   std::string runsCsvHeader() const;
   void appendRunsCsvRow(fmt::memory_buffer& buf, std::size_t run, const SweepOutcome& o) const;
 };
-
 
 }  // namespace impnav

@@ -176,7 +176,7 @@ std::optional<std::string> sceneProblem(const std::vector<Edit>& edits,
     node["name"] = "scene";
     parseScenario(dumpYaml(node), origin);
   } catch (const Error& e) {
-    return stripScenarioMessage(e.what(), origin);
+    return scenarioProblem(e);
   }
   return std::nullopt;
 }
@@ -236,61 +236,57 @@ std::optional<std::pair<SweepScene, std::vector<Edit>>> drawScene(
 }
 
 // The `scenes.endpoints` block.
-void readEndpoints(const SpecReader& r, const YAML::Node& e, int dof, SceneSpec& sp) {
-  r.keys(e, "scenes.endpoints", {"region", "distance", "joint_margin", "min_singular_value"});
+void readEndpoints(const yaml::Reader& r, const yaml::Value& e, int dof, SceneSpec& sp) {
+  const yaml::Map m(r, e, {"region", "distance", "joint_margin", "min_singular_value"});
   sp.endpoints = true;
-  if (const YAML::Node g = e["region"]) {
-    r.keys(g, "scenes.endpoints.region", {"min", "max"});
-    if (!g["min"] || !g["max"])
-      r.fail(g, "scenes.endpoints.region", "expected {min: [...], max: [...]}");
-    sp.region_min = r.numbers(g["min"], "scenes.endpoints.region.min");
-    sp.region_max = r.numbers(g["max"], "scenes.endpoints.region.max");
+  if (const auto g = m.get("region")) {
+    const yaml::Map region(r, *g, {"min", "max"});
+    if (!region.has("min") || !region.has("max"))
+      r.fail(*g, "expected {min: [...], max: [...]}");
+    sp.region_min = readNumbers(r, *region.get("min"));
+    sp.region_max = readNumbers(r, *region.get("max"));
     for (const auto* v : {&sp.region_min, &sp.region_max})
       if (v->size() != static_cast<std::size_t>(dof))
-        r.fail(g, "scenes.endpoints.region",
-               fmt::format("min and max need {} coordinates each", dof));
+        r.fail(*g, fmt::format("min and max need {} coordinates each", dof));
     for (int i = 0; i < dof; ++i)
       if (sp.region_min[static_cast<std::size_t>(i)] >
           sp.region_max[static_cast<std::size_t>(i)])
-        r.fail(g, "scenes.endpoints.region", "min must be <= max in every coordinate");
+        r.fail(*g, "min must be <= max in every coordinate");
   }
-  if (const YAML::Node n = e["distance"])
-    std::tie(sp.min_distance, sp.max_distance) = r.range(n, "scenes.endpoints.distance");
-  if (const YAML::Node n = e["joint_margin"])
-    sp.joint_margin = r.nonnegative(n, "scenes.endpoints.joint_margin");
-  if (const YAML::Node n = e["min_singular_value"])
-    sp.min_singular_value = r.nonnegative(n, "scenes.endpoints.min_singular_value");
+  if (const auto n = m.get("distance")) std::tie(sp.min_distance, sp.max_distance) = readRange(r, *n);
+  if (const auto n = m.get("joint_margin"))
+    sp.joint_margin = r.number(*n, yaml::Domain::nonnegative);
+  if (const auto n = m.get("min_singular_value"))
+    sp.min_singular_value = r.number(*n, yaml::Domain::nonnegative);
 }
 
 }  // namespace
 
-SceneSpec readSceneSpec(const SpecReader& r, const YAML::Node& s, int dof) {
+SceneSpec readSceneSpec(const yaml::Reader& r, const yaml::Value& s, int dof) {
   SceneSpec sp;
-  r.keys(s, "scenes", {"count", "obstacles", "radius", "lateral", "along", "margin", "attempts",
-                       "endpoints"});
-  if (!s["count"]) r.fail(s, "scenes.count", "missing; how many scenes to generate");
-  sp.count = r.integer(s["count"], "scenes.count", 1, static_cast<long>(kMaxRuns));
-  if (const YAML::Node n = s["obstacles"]) {
-    const auto [lo, hi] = r.range(n, "scenes.obstacles");
+  const yaml::Map m(r, s, {"count", "obstacles", "radius", "lateral", "along", "margin",
+                           "attempts", "endpoints"});
+  sp.count = r.integer(m.require("count", "how many scenes to generate"), 1, kMaxScenes);
+  if (const auto n = m.get("obstacles")) {
+    const auto [lo, hi] = readRange(r, *n);
     if (lo != std::floor(lo) || hi != std::floor(hi) || lo < 0 || hi > 1000)
-      r.fail(n, "scenes.obstacles", "expected [min, max] whole numbers from 0 to 1000");
+      r.fail(*n, "expected [min, max] whole numbers from 0 to 1000");
     sp.min_obstacles = static_cast<long>(lo);
     sp.max_obstacles = static_cast<long>(hi);
   }
-  if (const YAML::Node n = s["radius"]) {
-    std::tie(sp.min_radius, sp.max_radius) = r.range(n, "scenes.radius");
-    if (!(sp.min_radius > 0.0)) r.fail(n, "scenes.radius", "radii must be > 0");
+  if (const auto n = m.get("radius")) {
+    std::tie(sp.min_radius, sp.max_radius) = readRange(r, *n);
+    if (!(sp.min_radius > 0.0)) r.fail(*n, "radii must be > 0");
   }
-  if (const YAML::Node n = s["lateral"]) sp.lateral = r.nonnegative(n, "scenes.lateral");
-  if (const YAML::Node n = s["along"]) {
-    std::tie(sp.along_lo, sp.along_hi) = r.range(n, "scenes.along");
+  if (const auto n = m.get("lateral")) sp.lateral = r.number(*n, yaml::Domain::nonnegative);
+  if (const auto n = m.get("along")) {
+    std::tie(sp.along_lo, sp.along_hi) = readRange(r, *n);
     if (sp.along_lo < 0.0 || sp.along_hi > 1.0)
-      r.fail(n, "scenes.along", "fractions of the start-target segment, within [0, 1]");
+      r.fail(*n, "fractions of the start-target segment, within [0, 1]");
   }
-  if (const YAML::Node n = s["margin"]) sp.margin = r.nonnegative(n, "scenes.margin");
-  if (const YAML::Node n = s["attempts"])
-    sp.attempts = r.integer(n, "scenes.attempts", 1, 1000000);
-  if (const YAML::Node e = s["endpoints"]) readEndpoints(r, e, dof, sp);
+  if (const auto n = m.get("margin")) sp.margin = r.number(*n, yaml::Domain::nonnegative);
+  if (const auto n = m.get("attempts")) sp.attempts = r.integer(*n, 1, 1000000);
+  if (const auto e = m.get("endpoints")) readEndpoints(r, *e, dof, sp);
   return sp;
 }
 
@@ -308,7 +304,7 @@ double defaultSceneMargin(const YAML::Node& base, const Sweep::Impl& p) {
   return range + tolerance;
 }
 
-void generateScenes(const SpecReader& r, const YAML::Node& s, const SceneSpec& sp,
+void generateScenes(const yaml::Reader& r, const yaml::Value& s, const SceneSpec& sp,
                     const AnyScenario& base, Sweep::Impl& p) {
   const auto count = static_cast<std::size_t>(sp.count);
   p.scenes.resize(count);
@@ -333,8 +329,8 @@ void generateScenes(const SpecReader& r, const YAML::Node& s, const SceneSpec& s
   });
   for (std::size_t i = 0; i < failures.size(); ++i)
     if (!failures[i].empty())
-      r.fail(s, "scenes", fmt::format("scene {}: no valid scene after {} attempts: {}", i,
-                                      sp.attempts, failures[i]));
+      r.fail(s, fmt::format("scene {}: no valid scene after {} attempts: {}", i, sp.attempts,
+                            failures[i]));
 }
 
 }  // namespace impnav::sweep_detail

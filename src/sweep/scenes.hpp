@@ -10,11 +10,14 @@
 
 #include "impnav/io/scenario.hpp"
 #include "plan.hpp"
+#include "impnav/io/yaml_reader.hpp"
 #include "spec_reader.hpp"
 
 namespace impnav::sweep_detail {
 
 inline constexpr int kDefaultAttempts = 1000;
+// Scenes are generated and kept before any run (scenes.json lists them): at most this many.
+inline constexpr int kMaxScenes = 100000;
 
 struct SceneSpec {
   long count = 0;
@@ -32,7 +35,7 @@ struct SceneSpec {
 };
 
 // Reads the `scenes:` block `s` for an arm of `dof` coordinates.
-SceneSpec readSceneSpec(const SpecReader& r, const YAML::Node& s, int dof);
+SceneSpec readSceneSpec(const yaml::Reader& r, const yaml::Value& s, int dof);
 
 // The default margin: the largest repulsion range of the base and the variants (p.variant_yaml),
 // plus the success tolerance.
@@ -40,7 +43,7 @@ double defaultSceneMargin(const YAML::Node& base, const Sweep::Impl& p);
 
 // Draws every scene (in parallel, on p.threads) into p.scenes and p.scene_edits; a scene that
 // cannot be drawn in `sp.attempts` is a SPEC error at `s` naming it and the last reason.
-void generateScenes(const SpecReader& r, const YAML::Node& s, const SceneSpec& sp,
+void generateScenes(const yaml::Reader& r, const yaml::Value& s, const SceneSpec& sp,
                     const AnyScenario& base, Sweep::Impl& p);
 
 }  // namespace impnav::sweep_detail

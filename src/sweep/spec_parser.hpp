@@ -14,62 +14,49 @@
 #include "impnav/sweep/sweep.hpp"
 #include "key_path.hpp"
 #include "plan.hpp"
+#include "impnav/io/yaml_reader.hpp"
 #include "spec_reader.hpp"
 
 namespace impnav::sweep_detail {
 
-// A key under `random:` and its distribution.
-struct RandomKey {
-  std::string key;
-  Path path;
-  enum class Kind { uniform, log_uniform, choice } kind = Kind::uniform;
-  std::vector<double> lo, hi;  // uniform / log_uniform, per component
-  bool vector = false;         // [[lo...], [hi...]]
-  YAML::Node choices;          // choice (only read while planning)
-};
-
 class SpecParser {
  public:
-  SpecParser(const SpecReader& r, Sweep::Impl& p, const SweepOptions& options)
+  SpecParser(const yaml::Reader& r, Sweep::Impl& p, const SweepOptions& options)
       : r_(r), p_(p), options_(options) {}
   // Fills the plan from the SPEC's top mapping. Throws impnav::Error.
   void parse(const YAML::Node& top);
 
  private:
   // spec.cpp
-  void readHeader(const YAML::Node& top);  // name, description, seed, threads, stuck
-  void readBase(const YAML::Node& top);
-  void readVariants(const YAML::Node& top);
-  void readVariant(const YAML::Node& v, std::size_t i);
-  void readScenes(const YAML::Node& top);
-  void readGrid(const YAML::Node& top);
-  void checkRunCount(const YAML::Node& top) const;
-  void expandGrid();
-  // The key path of a swept key (under `parent`: grid or random); a SPEC error if it is none.
-  Path sweptPath(const YAML::Node& key, const std::string& parent) const;
+  void readHeader(const yaml::Map& top);  // name, description, seed, threads, stuck
+  void readBase(const yaml::Map& top);
+  void readVariants(const yaml::Map& top);
+  void readVariant(const yaml::Value& v);
+  void readScenes(const yaml::Map& top);
+  void readGrid(const yaml::Map& top);
+  void checkRunCount(const yaml::Map& top);  // and sets the grid's size
+  // The key path of a swept key (an entry of grid or random); a SPEC error if it is none, or if
+  // it would change what a sweep keeps fixed (the names, the arm).
+  Path sweptPath(const yaml::Value& entry, const std::string& key) const;
+  // Every value swept at `path` keeps the base's arm (robot.model cannot be swept).
+  void checkSameArm(const yaml::Value& where, const Path& path,
+                    const std::vector<YAML::Node>& values) const;
   // A dry run of `value` at `path` on the base (with the first scene): a typo or an impossible
   // path is a SPEC error at `where`, not a thousand invalid runs.
-  void dryRun(const YAML::Node& where, const std::string& spec_path, const Path& path,
-              const YAML::Node& value) const;
+  void dryRun(const yaml::Value& where, const Path& path, const YAML::Node& value) const;
 
   // samples.cpp
-  void readRandom(const YAML::Node& top);
-  RandomKey readRandomKey(const YAML::Node& key, const YAML::Node& distribution) const;
-  void readRange(const YAML::Node& d, const std::string& kp, RandomKey& k) const;
-  std::vector<std::vector<YAML::Node>> drawSamples() const;
-  void expandSamples(const YAML::Node& top);
+  void readRandom(const yaml::Map& top);
+  SampleKey readRandomKey(const yaml::Value& entry, const std::string& key) const;
+  void readRange(const yaml::Value& u, bool log, SampleKey& k) const;
+  Columns sampleColumns(const SampleKey& k) const;
 
-  const SpecReader& r_;
+  const yaml::Reader& r_;
   Sweep::Impl& p_;
   const SweepOptions& options_;
   YAML::Node base_;                     // the base scenario's tree (name: base)
   std::optional<AnyScenario> base_sc_;  // ... parsed
-  std::vector<RandomKey> random_;
-  long samples_ = 1;
-  std::vector<Columns> random_columns_;
-  std::vector<Path> grid_paths_;
-  std::vector<std::vector<YAML::Node>> grid_values_;
-  std::vector<Columns> grid_columns_;
+  std::vector<Columns> random_columns_, grid_columns_;
 };
 
 }  // namespace impnav::sweep_detail

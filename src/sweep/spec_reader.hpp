@@ -1,53 +1,35 @@
-// Reading a sweep SPEC's values: every check names the SPEC file, the key and the line, in the
-// form "<file>: <key>: <reason> (line L)", thrown as impnav::Error.
+// What the sweep SPEC needs beyond the one YAML reader (io/yaml_reader.hpp): ranges, lists of
+// numbers of any length, and scenarios made from the SPEC, whose errors are placed at the SPEC
+// key that made them ("<file>: <key>: <reason> (line L)", impnav::Error).
 #pragma once
 
-#include <initializer_list>
 #include <string>
-#include <string_view>
 #include <utility>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
 
+#include "impnav/core/error.hpp"
 #include "impnav/io/scenario.hpp"
+#include "impnav/io/yaml_reader.hpp"
 
 namespace impnav::sweep_detail {
 
-class SpecReader {
- public:
-  explicit SpecReader(std::string origin) : origin_(std::move(origin)) {}
-  const std::string& origin() const { return origin_; }
+// [lo, hi] with lo <= hi, or one number (lo = hi).
+std::pair<double, double> readRange(const yaml::Reader& r, const yaml::Value& v);
+// A non-empty list of finite numbers.
+std::vector<double> readNumbers(const yaml::Reader& r, const yaml::Value& v);
+// The value of a mapping's key, for keys that are key paths (not checked against a schema).
+yaml::Value entryOf(const yaml::Reader& r, const yaml::Value& map, const YAML::Node& key,
+                    const YAML::Node& value);
 
-  [[noreturn]] void fail(const YAML::Node& where, std::string_view path,
-                         std::string_view reason) const;
-  [[noreturn]] void fail(const YAML::Mark& mark, std::string_view path,
-                         std::string_view reason) const;
-
-  // `n` is a mapping with only the `allowed` keys, each once.
-  void keys(const YAML::Node& n, const std::string& path,
-            std::initializer_list<std::string_view> allowed) const;
-
-  double number(const YAML::Node& n, const std::string& path) const;       // finite
-  double positive(const YAML::Node& n, const std::string& path) const;     // > 0
-  double nonnegative(const YAML::Node& n, const std::string& path) const;  // >= 0
-  long integer(const YAML::Node& n, const std::string& path, long lo, long hi) const;
-  // [lo, hi] with lo <= hi, or one number (lo = hi).
-  std::pair<double, double> range(const YAML::Node& n, const std::string& path) const;
-  std::vector<double> numbers(const YAML::Node& n, const std::string& path) const;  // non-empty
-
- private:
-  std::string origin_;
-};
-
-// Removes "<origin>: " in front of a scenario message and its "(line L)" (the line of the
-// generated text, meaningless to the user); returns the key path it names, if any.
-std::string stripScenarioMessage(const std::string& message, const std::string& origin,
-                                 std::string* key = nullptr);
+// A scenario error as "KEY: reason" (the key path within the scenario, from Error::key()), without
+// the name of the generated text or its line.
+std::string scenarioProblem(const Error& e);
 
 // Parses a scenario made from the SPEC; an error names the SPEC key `where` and, when the
 // scenario key it names is found in `lines` (a tree of the SPEC), its line.
-AnyScenario checkedScenario(const SpecReader& r, const std::string& text, const std::string& where,
-                            const YAML::Node& where_node, const YAML::Node& lines);
+AnyScenario checkedScenario(const yaml::Reader& r, const std::string& text,
+                            const yaml::Value& where, const YAML::Node& lines);
 
 }  // namespace impnav::sweep_detail

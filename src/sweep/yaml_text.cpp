@@ -7,7 +7,6 @@
 
 #include <fmt/format.h>
 
-#include "impnav/io/parse.hpp"
 
 namespace impnav::sweep_detail {
 namespace {
@@ -214,19 +213,6 @@ std::string flowYaml(const YAML::Node& n) {
   out.SetMapFormat(YAML::Flow);
   emit(out, n);
   return out.c_str();
-}
-
-std::string describe(const YAML::Node& n) {
-  switch (n.Type()) {
-    case YAML::NodeType::Null: return "nothing (null)";
-    case YAML::NodeType::Sequence:
-      return n.size() == 1 ? "a list of 1 item" : fmt::format("a list of {} items", n.size());
-    case YAML::NodeType::Map: return "a mapping";
-    case YAML::NodeType::Scalar:
-      return n.Tag() == "!" ? fmt::format("\"{}\"", printableExcerpt(n.Scalar())) : printableExcerpt(n.Scalar());
-    case YAML::NodeType::Undefined: break;
-  }
-  return "nothing";
 }
 
 }  // namespace impnav::sweep_detail

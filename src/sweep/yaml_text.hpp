@@ -17,7 +17,4 @@ std::string dumpYaml(const YAML::Node& n);
 // Flow-style YAML of a value on one line (runs.csv cells, grid values).
 std::string flowYaml(const YAML::Node& n);
 
-// What a node is, for messages: "a mapping", "a list of 2 items", the scalar itself.
-std::string describe(const YAML::Node& n);
-
 }  // namespace impnav::sweep_detail

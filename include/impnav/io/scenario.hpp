@@ -16,6 +16,11 @@ namespace impnav {
 // Loads and validates one file. Throws impnav::Error("<file>: <key>: <reason>").
 AnyScenario loadScenario(const std::filesystem::path& file);
 
+// The text of a scenario file, with loadScenario's checks (a regular file, not a folder, FIFO or
+// device; at most the size limit). Throws impnav::Error("<file>: <reason>"). For the sweep's
+// `base:` file.
+std::string readScenarioFile(const std::filesystem::path& file);
+
 // Same, from YAML text; `origin` names it in messages (and gives the default name).
 AnyScenario parseScenario(const std::string& yaml_text, const std::string& origin);
 

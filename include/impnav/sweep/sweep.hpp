@@ -24,11 +24,17 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "impnav/sweep/statistics.hpp"
 
 namespace impnav {
+
+// A seed as the SPEC and --seed take it: decimal digits, 0 to 2^64 - 1 (no sign, no exponent);
+// nullopt otherwise. Messages say kSeedDomain.
+std::optional<std::uint64_t> parseSweepSeed(std::string_view text);
+inline constexpr const char* kSeedDomain = "must be an integer from 0 to 2^64 - 1";
 
 struct SweepOptions {
   int threads = 0;                     // worker threads; 0 = std::thread::hardware_concurrency()
