@@ -123,34 +123,63 @@ void runAt(const Sweep::Impl& p, RunContext& ctx, std::size_t i, SweepOutcome& o
 
 }  // namespace
 
-SweepResult Sweep::run(const std::function<void(std::size_t, std::size_t)>& progress) const {
-  const Impl& p = *impl_;
+SweepResult Sweep::Impl::stream(const RunSink& sink, const SweepControl& control) const {
   SweepResult res;
-  res.threads = p.threads;
-  res.outcomes.resize(p.runs());
-  const std::size_t per_variant = p.G() * p.R() * p.S();
+  res.threads = threads;
+  res.variant_stats.resize(V());
+  std::vector<SweepTally> tallies(V());
+  SweepTally all;
+  const std::size_t per_variant = G() * R() * S();
+  // Results wait at most this far behind the first unfinished run (bounded memory).
+  const std::size_t window = std::max<std::size_t>(256, 64 * static_cast<std::size_t>(threads));
+  const auto stop = [&] { return control.stop && control.stop(); };
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = processCpuSeconds();
-  std::size_t finished = 0;
-  for (std::size_t v = 0; v < p.V(); ++v) {  // one phase per variant, timed on its own
+  for (std::size_t v = 0; v < V() && !res.interrupted; ++v) {  // one phase per variant, timed
     const auto tv = std::chrono::steady_clock::now();
     const double cv = processCpuSeconds();
-    const std::size_t begin = v * per_variant;
-    sweep_detail::parallelFor(
-        begin, begin + per_variant, p.threads,
-        [&] { return RunContext{YAML::Load(p.base_yaml), p.loadOverlays()}; },
-        [&](RunContext& ctx, std::size_t i) { runAt(p, ctx, i, res.outcomes[i]); },
+    const std::size_t begin = v * per_variant, end = begin + per_variant;
+    res.finished = sweep_detail::orderedParallelFor<SweepOutcome>(
+        begin, end, threads, window,
+        [&] { return RunContext{YAML::Load(base_yaml), loadOverlays()}; },
+        [&](RunContext& ctx, std::size_t i, SweepOutcome& out) { runAt(*this, ctx, i, out); },
+        [&](std::size_t i, const SweepOutcome& out) {
+          all.add(out);
+          tallies[v].add(out);
+          if (out.status == 2 && !res.first_invalid) {
+            res.first_invalid = i;
+            res.first_invalid_error = out.error;
+          }
+          if (sink) sink(i, out);
+        },
+        stop,
         [&](std::size_t done) {
-          if (progress) progress(finished + done, p.runs());
+          if (control.progress) control.progress(begin + done, runs());
         });
-    finished += per_variant;
+    res.interrupted = res.finished < end;
     res.variant_wall_s.push_back(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - tv).count());
     res.variant_cpu_s.push_back(processCpuSeconds() - cv);
   }
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   res.cpu_s = processCpuSeconds() - c0;
+  res.stats = all.stats();
+  for (std::size_t v = 0; v < V(); ++v) res.variant_stats[v] = tallies[v].stats();
   return res;
+}
+
+SweepResult Sweep::run(const SweepControl& control) const {
+  std::vector<SweepOutcome> outcomes;
+  SweepResult res = impl_->stream(
+      [&](std::size_t, const SweepOutcome& o) { outcomes.push_back(o); }, control);
+  res.outcomes = std::move(outcomes);
+  return res;
+}
+
+SweepResult Sweep::run(const std::function<void(std::size_t, std::size_t)>& progress) const {
+  SweepControl control;
+  control.progress = progress;
+  return run(control);
 }
 
 }  // namespace impnav

@@ -1,4 +1,9 @@
 // A sweep's output files: runs.csv, aggregate.json, scenes.json (docs/sweeps.md).
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <iterator>
 #include <span>
 #include <string>
@@ -7,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "impnav/core/error.hpp"
-#include "impnav/io/outputs.hpp"
+#include "impnav/io/atomic_file.hpp"
 #include "plan.hpp"
 #include "yaml_text.hpp"
 
@@ -131,7 +136,8 @@ std::string Sweep::runsCsv(const SweepResult& result) const {
   fmt::memory_buffer buf;
   const std::string header = p.runsCsvHeader();
   buf.append(header.data(), header.data() + header.size());
-  for (std::size_t i = 0; i < p.runs(); ++i) p.appendRunsCsvRow(buf, i, result.outcomes.at(i));
+  for (std::size_t i = 0; i < result.outcomes.size(); ++i)
+    p.appendRunsCsvRow(buf, i, result.outcomes[i]);
   return fmt::to_string(buf);
 }
 
@@ -143,7 +149,11 @@ std::string Sweep::aggregateJson(const SweepResult& result) const {
   j["description"] = p.description;
   j["seed"] = p.seed;
   j["threads"] = result.threads;
-  const SweepStats all = computeSweepStats(result.outcomes);
+  if (result.interrupted) {  // stopped early: these are the runs before the first that did not run
+    j["partial"] = true;
+    j["planned_runs"] = p.runs();
+  }
+  const SweepStats& all = result.stats;
   statsJson(j, all);
   j["plan_time_s"] = p.plan_s;
   j["wall_time_s"] = result.wall_s;
@@ -163,12 +173,12 @@ std::string Sweep::aggregateJson(const SweepResult& result) const {
   j["stuck"] = {{"window", p.stuck.window}, {"distance", p.stuck.distance}};
   j["definitions"] = definitionsJson();
   nlohmann::ordered_json variants = nlohmann::ordered_json::object();
-  const std::size_t per_variant = p.G() * p.R() * p.S();
   for (std::size_t v = 0; v < p.V(); ++v) {
-    const std::span<const SweepOutcome> part(result.outcomes.data() + v * per_variant, per_variant);
     const double wall = v < result.variant_wall_s.size() ? result.variant_wall_s[v] : 0.0;
     const double cpu = v < result.variant_cpu_s.size() ? result.variant_cpu_s[v] : 0.0;
-    variants[p.variant_names[v]] = variantJson(computeSweepStats(part), wall, cpu);
+    const SweepStats none;
+    variants[p.variant_names[v]] =
+        variantJson(v < result.variant_stats.size() ? result.variant_stats[v] : none, wall, cpu);
   }
   j["variants"] = variants;
   return j.dump(2) + "\n";
@@ -199,6 +209,94 @@ void Sweep::write(const SweepResult& result, const std::filesystem::path& dir) c
   writeFileAtomically(dir / "runs.csv", runsCsv(result));
   if (impl_->has_scenes) writeFileAtomically(dir / "scenes.json", scenesJson());
   writeFileAtomically(dir / "aggregate.json", aggregateJson(result));
+}
+
+namespace {
+
+// runs.csv as it is streamed: rows go to DIR/.runs.csv.tmp-PID, which becomes DIR/runs.csv in one
+// rename at the end (a reader never sees a half-written runs.csv under its name); dropped, and
+// the temporary file removed, when the sweep fails.
+class RunsCsvStream {
+ public:
+  explicit RunsCsvStream(const std::filesystem::path& file)
+      : file_(file),
+        tmp_(file.parent_path() / fmt::format(".{}.tmp-{}", file.filename().string(), ::getpid())) {
+    out_ = std::fopen(tmp_.c_str(), "wb");
+    if (!out_) throw Error(fmt::format("{}: cannot write: {}", tmp_.string(), std::strerror(errno)));
+  }
+  RunsCsvStream(const RunsCsvStream&) = delete;
+  RunsCsvStream& operator=(const RunsCsvStream&) = delete;
+  ~RunsCsvStream() {
+    if (!out_) return;
+    std::fclose(out_);
+    std::error_code ec;
+    std::filesystem::remove(tmp_, ec);
+  }
+  void write(const char* data, std::size_t n) {
+    if (std::fwrite(data, 1, n, out_) != n)
+      throw Error(fmt::format("{}: cannot write: {}", tmp_.string(), std::strerror(errno)));
+  }
+  void commit() {
+    const bool ok = std::fflush(out_) == 0 && ::fsync(::fileno(out_)) == 0;
+    const int err = errno;
+    std::fclose(out_);
+    out_ = nullptr;
+    std::error_code ec;
+    if (ok) std::filesystem::rename(tmp_, file_, ec);
+    if (!ok || ec) {
+      std::filesystem::remove(tmp_, ec);
+      throw Error(fmt::format("{}: cannot write: {}", file_.string(),
+                              ok ? ec.message() : std::strerror(err)));
+    }
+  }
+
+ private:
+  std::filesystem::path file_, tmp_;
+  std::FILE* out_ = nullptr;
+};
+
+}  // namespace
+
+SweepResult Sweep::runInto(const std::filesystem::path& dir, const SweepControl& control) const {
+  const Impl& p = *impl_;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec)
+    throw Error(fmt::format("{}: cannot create the output folder: {}", dir.string(), ec.message()));
+  RunsCsvStream csv(dir / "runs.csv");
+  const std::string header = p.runsCsvHeader();
+  csv.write(header.data(), header.size());
+  fmt::memory_buffer buf;
+  const SweepResult result = p.stream(
+      [&](std::size_t i, const SweepOutcome& o) {
+        p.appendRunsCsvRow(buf, i, o);
+        if (buf.size() < (1u << 16)) return;
+        csv.write(buf.data(), buf.size());
+        buf.clear();
+      },
+      control);
+  csv.write(buf.data(), buf.size());
+  csv.commit();
+  if (p.has_scenes) writeFileAtomically(dir / "scenes.json", scenesJson());
+  writeFileAtomically(dir / "aggregate.json", aggregateJson(result));
+  return result;
+}
+
+std::uintmax_t Sweep::expectedRunsCsvBytes() const {
+  const Impl& p = *impl_;
+  SweepOutcome typical;  // every number 17 characters wide, as most doubles print
+  const double x = 0.12345678901234567;
+  typical.metrics.reached = true;
+  typical.metrics.time_to_reach = typical.metrics.min_clearance = x;
+  typical.metrics.max_path_deviation = x;
+  typical.metrics.final_error = typical.metrics.navigation_time = typical.metrics.path_length = x;
+  typical.metrics.max_joint_limit_excursion = x;
+  typical.metrics.steps = 12345;
+  typical.obstacles = 3;
+  typical.start = typical.target = std::vector<double>(static_cast<std::size_t>(p.dof), x);
+  fmt::memory_buffer row;
+  p.appendRunsCsvRow(row, p.runs() > 0 ? p.runs() - 1 : 0, typical);
+  return p.runsCsvHeader().size() + static_cast<std::uintmax_t>(row.size()) * p.runs();
 }
 
 }  // namespace impnav

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -151,6 +152,10 @@ struct Sweep::Impl {
                  std::vector<std::string>* cells) const;
   void sample(std::size_t r, std::vector<sweep_detail::Edit>* edits,
               std::vector<std::string>* cells) const;
+
+  // Runs everything (execution.cpp), handing each outcome to `sink` in run order.
+  using RunSink = std::function<void(std::size_t, const SweepOutcome&)>;
+  SweepResult stream(const RunSink& sink, const SweepControl& control) const;
 
   // runs.csv (outputs.cpp): the header line, and one run's row.
   std::string runsCsvHeader() const;

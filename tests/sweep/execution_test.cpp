@@ -1,4 +1,9 @@
 // Running a sweep (src/sweep/execution.cpp).
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
@@ -108,6 +113,49 @@ grid:
   const nlohmann::json a = nlohmann::json::parse(s.aggregateJson(r));
   EXPECT_EQ(a["invalid_runs"], 3);
   EXPECT_EQ(a["valid_runs"], 1);
+}
+
+// runInto streams runs.csv as the runs finish: the same bytes as runsCsv(run()) for any thread
+// count; stopped early, it keeps the first runs (a prefix of the full file) and says "partial".
+TEST(Sweep, StreamedRunsCsvIsTheSameForAnyThreadCountAndAStopKeepsAPrefix) {
+  const fs::path dir = fs::path(IMPNAV_TEST_TMP) / ("sweep_stream-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  SweepOptions one;
+  one.threads = 1;
+  const std::string expected = Sweep::parse(kSmall, "small.yaml", one).runsCsv(
+      Sweep::parse(kSmall, "small.yaml", one).run());
+  for (int threads : {1, 3}) {
+    SweepOptions o;
+    o.threads = threads;
+    const Sweep s = Sweep::parse(kSmall, "small.yaml", o);
+    const SweepResult r = s.runInto(dir / std::to_string(threads));
+    EXPECT_TRUE(r.outcomes.empty());
+    EXPECT_EQ(r.finished, 20u);
+    EXPECT_FALSE(r.interrupted);
+    EXPECT_EQ(slurp(dir / std::to_string(threads) / "runs.csv"), expected) << threads;
+    const nlohmann::json a = nlohmann::json::parse(slurp(dir / std::to_string(threads) /
+                                                         "aggregate.json"));
+    EXPECT_FALSE(a.contains("partial"));
+    EXPECT_EQ(a["runs"], 20);
+  }
+  SweepOptions o;
+  o.threads = 2;
+  const Sweep s = Sweep::parse(kSmall, "small.yaml", o);
+  std::atomic<std::size_t> seen{0};
+  SweepControl control;
+  control.progress = [&](std::size_t done, std::size_t) { seen = done; };
+  control.stop = [&] { return seen.load() >= 3; };
+  const SweepResult r = s.runInto(dir / "stopped", control);
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_GE(r.finished, 3u);
+  EXPECT_LT(r.finished, 20u);
+  const std::string part = slurp(dir / "stopped" / "runs.csv");
+  EXPECT_EQ(expected.rfind(part, 0), 0u) << "not a prefix:\n" << part;
+  EXPECT_EQ(parseCsv(part).size(), r.finished + 1);
+  const nlohmann::json a = nlohmann::json::parse(slurp(dir / "stopped" / "aggregate.json"));
+  EXPECT_EQ(a["partial"], true);
+  EXPECT_EQ(a["planned_runs"], 20);
+  EXPECT_EQ(a["runs"].get<std::size_t>(), r.finished);
 }
 
 }  // namespace

@@ -148,5 +148,34 @@ TEST(Sweep, BundledSpecsLoad) {
   EXPECT_EQ(n, expected.size()) << "a bundled SPEC without a test";
 }
 
+// Issue 18.7: robot.model could be swept although docs/sweeps.md says it cannot (one run listed
+// invalid, exit 0). Now a SPEC error naming the key, whichever way the arm would change.
+TEST(SweepIssue18, RobotModelCannotBeSwept) {
+  const std::string b = kBase;  // elbow3
+  expectSpecError(b + "grid: {robot.model: [elbow3, planar2]}\n",
+                  {"grid.robot.model", "robot.model cannot be swept", "(line 7)"});
+  expectSpecError(b + "grid: {robot.model: [elbow3]}\n", {"grid.robot.model"});
+  expectSpecError(b + "random: {samples: 4, robot.model: {choice: [elbow3, planar2]}}\n",
+                  {"random.robot.model", "robot.model cannot be swept"});
+  expectSpecError(b + "grid: {robot: [{model: elbow3}, {model: planar2}]}\n",
+                  {"grid.robot", "keep its model (elbow3)", "planar2"});
+  expectSpecError(b + "random: {samples: 2, robot: {choice: [{model: planar2}]}}\n",
+                  {"random.robot.choice", "keep its model"});
+  expectSpecError(b + "variants: [{name: p, robot.model: planar2}]\n", {"variants[0]"});
+  // The arm's other values can be swept.
+  const Sweep s = Sweep::parse(b + "grid: {robot.payload: [0, 0.2]}\n", "payload.yaml");
+  EXPECT_EQ(s.runCount(), 2u);
+  const Sweep whole = Sweep::parse(
+      b + "grid: {robot: [{model: elbow3}, {model: elbow3, payload: 0.2}]}\n", "robot.yaml");
+  EXPECT_EQ(whole.runCount(), 2u);
+}
+
+// Issue 18.3 at the library: a missing or special `base:` file is a SPEC error naming the key.
+TEST(SweepIssue18, BaseFileIsReadWithTheScenarioLoadersChecks) {
+  expectSpecError("base: /dev/zero\n", {"base: /dev/zero: is not a regular file", "(line 1)"});
+  expectSpecError("base: /\n", {"base: /: is a directory, not a scenario file"});
+  expectSpecError("base: no-such-file.yaml\n", {"base: ", "no-such-file.yaml", "cannot read"});
+}
+
 }  // namespace
 }  // namespace impnav

@@ -46,4 +46,17 @@ struct SweepStats {
 
 SweepStats computeSweepStats(std::span<const SweepOutcome> outcomes);
 
+// The same, one outcome at a time (a sweep of millions of runs keeps no outcome): add() them in
+// run order and stats() gives what computeSweepStats would, to the last bit.
+class SweepTally {
+ public:
+  void add(const SweepOutcome& o);
+  SweepStats stats() const;
+
+ private:
+  SweepStats s_;
+  double reach_time_ = 0.0, success_time_ = 0.0, clearance_ = 0.0;
+  long with_clearance_ = 0;
+};
+
 }  // namespace impnav

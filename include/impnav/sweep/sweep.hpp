@@ -63,12 +63,27 @@ struct StuckCriterion {
 };
 
 struct SweepResult {
-  std::vector<SweepOutcome> outcomes;      // one per run, in run order
+  std::vector<SweepOutcome> outcomes;      // one per finished run, in run order (Sweep::run only)
+  SweepStats stats;                        // over the finished runs
+  std::vector<SweepStats> variant_stats;   // per variant, over its finished runs
+  std::size_t finished = 0;                // runs [0, finished) ran: all unless interrupted
+  bool interrupted = false;                // stopped by SweepControl::stop before the end
+  std::optional<std::size_t> first_invalid;  // the first run with status 2, and its reason
+  std::string first_invalid_error;
   std::vector<double> variant_wall_s;      // wall time of each variant's phase [s]
   std::vector<double> variant_cpu_s;       // CPU time of the process during each phase [s]
   double wall_s = 0.0;                     // all phases [s]
   double cpu_s = 0.0;                      // CPU time of the process, all phases [s]
   int threads = 1;
+};
+
+// How a sweep runs.
+struct SweepControl {
+  // Called now and then from the calling thread with (finished runs, all runs); may be empty.
+  std::function<void(std::size_t, std::size_t)> progress;
+  // Polled between runs: once true no further run starts, the runs in progress finish, and the
+  // result holds the runs before the first that did not run (e.g. the CLI's Ctrl-C flag).
+  std::function<bool()> stop;
 };
 
 class Sweep {
@@ -105,15 +120,25 @@ class Sweep {
   // cannot be applied (e.g. an index past the end of a list).
   std::string scenarioYaml(std::size_t run) const;
 
-  // Runs everything on threads() threads. `progress(done, total)` is called now and then from
-  // the calling thread (may be empty).
+  // Runs everything on threads() threads and keeps every outcome (result.outcomes). For small
+  // sweeps; runInto keeps none.
   SweepResult run(const std::function<void(std::size_t, std::size_t)>& progress = {}) const;
+  SweepResult run(const SweepControl& control) const;
 
-  std::string runsCsv(const SweepResult& result) const;
+  // Runs everything on threads() threads and streams DIR/runs.csv as the runs finish, in run
+  // order, keeping no outcome (memory does not grow with the number of runs); then writes
+  // DIR/aggregate.json (and DIR/scenes.json). runs.csv is written under a temporary name
+  // (DIR/.runs.csv.tmp-PID) and renamed into place at the end; when control.stop ends the sweep
+  // early, runs.csv holds the finished runs and aggregate.json says "partial": true.
+  SweepResult runInto(const std::filesystem::path& dir, const SweepControl& control = {}) const;
+
+  std::string runsCsv(const SweepResult& result) const;  // from result.outcomes
   std::string aggregateJson(const SweepResult& result) const;
   std::string scenesJson() const;
   // Writes runs.csv, aggregate.json (and scenes.json with `scenes:`) into `dir`, each atomically.
   void write(const SweepResult& result, const std::filesystem::path& dir) const;
+  // About how large runs.csv will be [bytes] (a row of typical width per run).
+  std::uintmax_t expectedRunsCsvBytes() const;
 
   struct Impl;  // the plan; opaque here (src/sweep/plan.hpp)
 
