@@ -1,6 +1,7 @@
 // The impnav command line: one function per subcommand, each in its own file, registering its
 // options on the CLI11 app. main.cpp maps every failure onto the documented exit statuses:
-// 0 success, 2 bad input (nothing written), 3 a run that blew up.
+// 0 success, 1 out of memory, 2 bad input (nothing written), 3 a run that blew up, 130 interrupted
+// (SIGINT or SIGTERM; impnav::kExitInterrupted, io/interrupt.hpp).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -8,6 +9,7 @@
 namespace impnav::cli {
 
 inline constexpr int kExitOk = 0;
+inline constexpr int kExitOutOfMemory = 1;  // std::bad_alloc: the machine, not the input
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitRunFailed = 3;
 

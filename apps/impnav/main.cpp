@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,7 @@
 
 #include "commands.hpp"
 #include "impnav/core/error.hpp"
+#include "impnav/io/interrupt.hpp"
 #include "impnav/io/parse.hpp"
 
 int main(int argc, char** argv) {
@@ -52,6 +54,16 @@ int main(int argc, char** argv) {
     // One clear line, and the documented status for bad input.
     fmt::print(stderr, "impnav: error: {}\n", e.what());
     return impnav::cli::kExitBadInput;
+  } catch (const impnav::Interrupted& e) {
+    // Ctrl-C or a kill during a long command: it tidied up; say what was kept.
+    fmt::print(stderr, "impnav: interrupted ({}): {}\n", impnav::signalName(impnav::interruptSignal()),
+               e.what());
+    return impnav::kExitInterrupted;
+  } catch (const std::bad_alloc&) {
+    // Not bad input: the machine ran out of memory (the temporary folder is already removed).
+    fmt::print(stderr, "impnav: error: out of memory (std::bad_alloc); nothing was written for the "
+                       "run in progress; free memory or raise the limit (ulimit -v) and retry\n");
+    return impnav::cli::kExitOutOfMemory;
   } catch (const impnav::Error& e) {
     fmt::print(stderr, "impnav: error: {}\n", e.what());
     return impnav::cli::kExitBadInput;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "impnav/core/error.hpp"
+#include "impnav/io/interrupt.hpp"
 #include "impnav/report/plot.hpp"
 #include "progress.hpp"
 #include "view.hpp"
@@ -14,6 +15,8 @@ std::function<void(const std::filesystem::path&, const std::filesystem::path&)> 
     try {
       plotRun(dir);
     } catch (const Error& e) {
+      // Ctrl-C reaches gnuplot too: the run is being discarded, its pictures do not matter.
+      if (interruptRequested()) return;
       // The run's data are complete and kept; only the pictures are missing.
       // The message names the temporary folder the run is written to; name the final one.
       std::string why = e.what();

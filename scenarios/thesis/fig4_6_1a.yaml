@@ -11,6 +11,7 @@ description: >-
 robot:
   model: planar2
   joint_limits: [[-3.14159, 3.14159], [0.3, 3.0]]   # the work volume: the elbow stays bent
+  joint_stops: false   # the thesis' plant has no mechanical stops: these limits are a work volume
 start: [0.44, 0.30]
 target: [0.42, -0.25]
 obstacles:                      # O1, O2: two touching circles (caption of Fig. 4.3.1)

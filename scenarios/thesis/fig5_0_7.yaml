@@ -11,6 +11,7 @@ description: >-
 robot:
   model: elbow3
   payload: 0.0                  # W
+  joint_stops: false            # as the thesis' plant: the falling arm passes q3 = 0
 start: [0.492, 0.295, 0.347]
 target: [0.3, 0.2, 0.25]
 controller:

@@ -1,5 +1,10 @@
 #include "impnav/io/outputs.hpp"
 
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
 #include <fmt/format.h>
 
 #include "impnav/core/error.hpp"
@@ -29,10 +34,11 @@ const char* motionName(TargetMotion m) {
 
 }  // namespace
 
+namespace {
+
 template <int N>
-std::string trajectoryCsv(const SimResult<N>& result) {
+void appendCsvHeader(fmt::memory_buffer& buf) {
   static constexpr const char* kAxis[3] = {"x", "y", "z"};
-  fmt::memory_buffer buf;
   auto out = std::back_inserter(buf);
   fmt::format_to(out, "t");
   for (int i = 0; i < N; ++i) fmt::format_to(out, ",{}", kAxis[i]);
@@ -43,32 +49,94 @@ std::string trajectoryCsv(const SimResult<N>& result) {
   fmt::format_to(out, ",clearance,mode");
   for (int i = 0; i < N; ++i) fmt::format_to(out, ",sensed_{}", kAxis[i]);
   fmt::format_to(out, ",flags\n");
-  for (const StepRecord<N>& r : result.records) {
-    fmt::format_to(out, "{}", r.t);
-    for (int i = 0; i < N; ++i) fmt::format_to(out, ",{}", r.x[i]);
-    for (int i = 0; i < N; ++i) fmt::format_to(out, ",{}", r.target[i]);
-    for (int i = 0; i < N; ++i) fmt::format_to(out, ",{}", r.q[i]);
-    for (int i = 0; i < N; ++i) fmt::format_to(out, ",{}", r.qd[i]);
-    for (int i = 0; i < N; ++i) fmt::format_to(out, ",{}", r.tau[i]);
+}
+
+template <int N>
+void appendCsvRow(fmt::memory_buffer& buf, const StepRecord<N>& r) {
+  auto out = std::back_inserter(buf);
+  fmt::format_to(out, "{}", r.t);
+  for (int i = 0; i < N; ++i) fmt::format_to(out, ",{}", r.x[i]);
+  for (int i = 0; i < N; ++i) fmt::format_to(out, ",{}", r.target[i]);
+  for (int i = 0; i < N; ++i) fmt::format_to(out, ",{}", r.q[i]);
+  for (int i = 0; i < N; ++i) fmt::format_to(out, ",{}", r.qd[i]);
+  for (int i = 0; i < N; ++i) fmt::format_to(out, ",{}", r.tau[i]);
+  if (r.has_obstacles)
+    fmt::format_to(out, ",{}", r.clearance);
+  else
+    fmt::format_to(out, ",");
+  fmt::format_to(out, ",{}", toString(r.mode));
+  for (int i = 0; i < N; ++i) {
     if (r.has_obstacles)
-      fmt::format_to(out, ",{}", r.clearance);
+      fmt::format_to(out, ",{}", r.sensed[i]);
     else
       fmt::format_to(out, ",");
-    fmt::format_to(out, ",{}", toString(r.mode));
-    for (int i = 0; i < N; ++i) {
-      if (r.has_obstacles)
-        fmt::format_to(out, ",{}", r.sensed[i]);
-      else
-        fmt::format_to(out, ",");
-    }
-    fmt::format_to(out, ",{}\n", flagsText(r.flags));
   }
+  fmt::format_to(out, ",{}\n", flagsText(r.flags));
+}
+
+constexpr std::size_t kCsvFlushBytes = 1u << 20;  // the writer's buffer [bytes]
+
+}  // namespace
+
+template <int N>
+std::string trajectoryCsv(const SimResult<N>& result) {
+  fmt::memory_buffer buf;
+  appendCsvHeader<N>(buf);
+  for (const StepRecord<N>& r : result.records) appendCsvRow<N>(buf, r);
   return fmt::to_string(buf);
 }
 
 template <int N>
+TrajectoryCsvWriter<N>::TrajectoryCsvWriter(const std::filesystem::path& file) : file_(file) {
+  f_ = std::fopen(file.c_str(), "wb");
+  if (!f_) throw Error(fmt::format("{}: cannot write: {}", file.string(), std::strerror(errno)));
+  buf_.reserve(kCsvFlushBytes + 4096);
+  appendCsvHeader<N>(buf_);
+}
+
+template <int N>
+TrajectoryCsvWriter<N>::~TrajectoryCsvWriter() {
+  if (f_) std::fclose(f_);
+}
+
+template <int N>
+void TrajectoryCsvWriter<N>::record(const StepRecord<N>& row) {
+  appendCsvRow<N>(buf_, row);
+  ++rows_;
+  if (buf_.size() >= kCsvFlushBytes) flush();
+}
+
+template <int N>
+void TrajectoryCsvWriter<N>::flush() {
+  if (!f_) throw Error(fmt::format("{}: written after it was closed", file_.string()));
+  const bool ok = std::fwrite(buf_.data(), 1, buf_.size(), f_) == buf_.size();
+  bytes_ += buf_.size();
+  buf_.clear();
+  if (!ok) throw Error(fmt::format("{}: write failed: {}", file_.string(), std::strerror(errno)));
+}
+
+template <int N>
+void TrajectoryCsvWriter<N>::close() {
+  flush();
+  const bool closed = std::fclose(f_) == 0;
+  f_ = nullptr;
+  if (!closed) throw Error(fmt::format("{}: write failed: {}", file_.string(), std::strerror(errno)));
+}
+
+std::uint64_t expectedTrajectoryBytes(int dof, bool obstacles, long rows) {
+  // Measured on the bundled scenarios: 189..226 bytes a row for planar2 and 277..309 for elbow3
+  // without obstacles, 249..257 and 350..384 with them; the upper ends, rounded up.
+  const double per_row = dof == 2 ? (obstacles ? 280.0 : 230.0) : (obstacles ? 390.0 : 310.0);
+  return static_cast<std::uint64_t>(per_row * static_cast<double>(std::max(rows, 0L)));
+}
+
+template <int N>
 nlohmann::ordered_json summaryJson(const Scenario<N>& sc, const SimResult<N>& result) {
-  const RunMetrics& m = result.metrics;
+  return summaryJson(sc, result.metrics);
+}
+
+template <int N>
+nlohmann::ordered_json summaryJson(const Scenario<N>& sc, const RunMetrics& m) {
   nlohmann::ordered_json j;
   j["scenario"] = sc.name;
   j["robot"] = sc.arm.name;
@@ -158,5 +226,9 @@ template std::string trajectoryCsv(const SimResult<2>&);
 template std::string trajectoryCsv(const SimResult<3>&);
 template nlohmann::ordered_json summaryJson(const Scenario<2>&, const SimResult<2>&);
 template nlohmann::ordered_json summaryJson(const Scenario<3>&, const SimResult<3>&);
+template nlohmann::ordered_json summaryJson(const Scenario<2>&, const RunMetrics&);
+template nlohmann::ordered_json summaryJson(const Scenario<3>&, const RunMetrics&);
+template class TrajectoryCsvWriter<2>;
+template class TrajectoryCsvWriter<3>;
 
 }  // namespace impnav

@@ -36,9 +36,10 @@ Scenario<N> buildScenario(const Reader& r, const Map& top, const Map& robot,
   if (auto v = top.get("name")) {
     s.name = r.text(*v);
     if (!safeName(s.name))
-      r.fail(*v, fmt::format("\"{}\" is not a safe folder name: it must be 1 to {} characters, "
-                             "without '/', '\\' or control characters, and not \".\" or \"..\"",
-                             printableExcerpt(s.name), kMaxNameLength));
+      r.fail(*v, fmt::format("\"{}\" is not a safe folder name: it must be 1 to {} bytes of "
+                             "UTF-8 (this one is {}; letters beyond ASCII take 2 to 4), without "
+                             "'/', '\\' or control characters, and not \".\" or \"..\"",
+                             printableExcerpt(s.name), kMaxNameLength, s.name.size()));
   } else {
     s.name = std::filesystem::path(origin).stem().string();
     if (!safeName(s.name))
@@ -49,6 +50,7 @@ Scenario<N> buildScenario(const Reader& r, const Map& top, const Map& robot,
   if (auto v = top.get("description")) s.description = r.text(*v);
 
   s.arm = parseRobot<N>(r, robot, model_name);
+  if (auto v = robot.get("joint_stops")) s.joint_stops = r.boolean(*v);
   Model<N> model;
   try {
     model = buildModel(s.arm);
@@ -115,7 +117,7 @@ AnyScenario parse(const std::string& yaml_text, const std::string& origin) {
   const Value robot_value = top.require("robot", "a mapping with model: elbow3 | planar2");
   const Map robot(r, robot_value,
                   {"model", "base_height", "links", "gravity", "payload", "friction",
-                   "joint_limits", "torque_limits"});
+                   "joint_limits", "torque_limits", "joint_stops"});
   const std::string model =
       r.choice(robot.require("model", "elbow3 | planar2"), {"elbow3", "planar2"});
   if (model == "elbow3") return buildScenario<3>(r, top, robot, model, origin);

@@ -21,33 +21,89 @@ double segmentDistance(const Vec<N>& p, const Vec<N>& a, const Vec<N>& b) {
   return (a + s * d - p).norm();
 }
 
+// Beyond this a moving target, not the step size, is named as the likely cause of a blow-up
+// [m/s]: five times the fastest tool motion of any bundled scenario (2 m/s, the falling arm of
+// fig5_0_7); no arm of about a metre's reach follows a target that fast.
+constexpr double kFollowableTargetSpeed = 10.0;
+constexpr const char* kDefaultHint = "dt too large for the gains?";
+
+// The likely cause of a blow-up, for its reason.
 template <int N>
-std::optional<std::string> stateFault(const PlantState<N>& s) {
-  if (!s.q.allFinite() || !s.qd.allFinite()) return std::string("the state is no longer finite");
+std::string blowUpHint(const Scenario<N>& sc) {
+  double speed = 0.0;
+  std::string how;
+  if (sc.target.motion == TargetMotion::circle) {
+    speed = sc.target.radius * std::abs(sc.target.omega);
+    how = fmt::format("radius {:g} m x omega {:g} rad/s", sc.target.radius, sc.target.omega);
+  } else if (sc.target.motion == TargetMotion::line) {
+    speed = sc.target.velocity.norm();
+    how = "the norm of its velocity";
+  }
+  if (speed > kFollowableTargetSpeed)
+    return fmt::format("the target moves at {:.3g} m/s ({}), far faster than the arm can follow "
+                       "(more than {:g} m/s): slow the target down",
+                       speed, how, kFollowableTargetSpeed);
+  return kDefaultHint;
+}
+
+template <int N>
+std::optional<std::string> stateFault(const PlantState<N>& s, const std::string& hint) {
+  if (!s.q.allFinite() || !s.qd.allFinite())
+    return hint == kDefaultHint ? std::string("the state is no longer finite")
+                                : fmt::format("the state is no longer finite ({})", hint);
   for (int i = 0; i < N; ++i) {
     if (std::abs(s.qd[i]) > kMaxJointRate)
       return fmt::format(
-          "joint rate |qd{}| = {:.3g} rad/s exceeds {:g} rad/s: the integration is unstable "
-          "(dt too large for the gains?)",
-          i + 1, std::abs(s.qd[i]), kMaxJointRate);
+          "joint rate |qd{}| = {:.3g} rad/s exceeds {:g} rad/s: the integration is unstable ({})",
+          i + 1, std::abs(s.qd[i]), kMaxJointRate, hint);
   }
   return std::nullopt;
 }
 
+// Keeps the rows in memory: the in-memory simulate().
+template <int N>
+class VectorSink final : public TrajectorySink<N> {
+ public:
+  explicit VectorSink(std::vector<StepRecord<N>>& rows) : rows_(rows) {}
+  void record(const StepRecord<N>& row) override { rows_.push_back(row); }
+
+ private:
+  std::vector<StepRecord<N>>& rows_;
+};
+
+long stepCount(double duration, double dt) { return std::max(1L, std::lround(duration / dt)); }
+
 }  // namespace
 
 template <int N>
+long recordedRows(const Scenario<N>& sc) {
+  const long n_steps = stepCount(sc.duration, sc.dt);
+  const long every = std::max(1, sc.record_every);
+  return n_steps / every + 1 + (n_steps % every != 0 ? 1 : 0);
+}
+
+template <int N>
 SimResult<N> simulate(const Scenario<N>& sc, const std::function<void(double)>& progress) {
+  SimResult<N> res;
+  res.records.reserve(static_cast<std::size_t>(recordedRows(sc) + 1));
+  VectorSink<N> sink(res.records);
+  SimOptions options;
+  options.progress = progress;
+  res.metrics = simulate(sc, sink, options);
+  return res;
+}
+
+template <int N>
+RunMetrics simulate(const Scenario<N>& sc, TrajectorySink<N>& sink, const SimOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
+  const std::function<void(double)>& progress = options.progress;
   const Model<N> plant = buildModel(sc.arm);
   const Model<N>& controller_model = plant;  // compensation errors live in the parameters
   const std::span<const Obstacle<N>> obstacles(sc.obstacles);
 
-  SimResult<N> res;
-  RunMetrics& m = res.metrics;
-  const long n_steps = std::max(1L, std::lround(sc.duration / sc.dt));
+  RunMetrics m;
+  const long n_steps = stepCount(sc.duration, sc.dt);
   const int every = std::max(1, sc.record_every);
-  res.records.reserve(static_cast<std::size_t>(n_steps / every + 2));
   m.max_abs_torque.assign(N, 0.0);
   m.max_commanded_torque.assign(N, 0.0);
 
@@ -74,6 +130,7 @@ SimResult<N> simulate(const Scenario<N>& sc, const std::function<void(double)>& 
   double inside_since = 0.0;
   Vec<N> x_prev = start_x;
   const long progress_every = std::max(1L, n_steps / 200);
+  const std::string hint = blowUpHint(sc);
 
   for (long k = 0; k <= n_steps; ++k) {
     const double t = static_cast<double>(k) * sc.dt;
@@ -138,7 +195,7 @@ SimResult<N> simulate(const Scenario<N>& sc, const std::function<void(double)>& 
       r.sensed = out.sensed.point;
       r.mode = out.mode;
       r.flags = flags;
-      res.records.push_back(r);
+      sink.record(r);
     }
     if (k == n_steps || clamped) break;
 
@@ -147,12 +204,17 @@ SimResult<N> simulate(const Scenario<N>& sc, const std::function<void(double)>& 
     const Vec<N> qdd0 = accelerationFromTerms(plant, terms, state.qd, tau);
     integrateFrom(plant, state, tau, qdd0, sc.dt, sc.integrator);
     m.steps = k + 1;
-    if (auto fault = stateFault(state)) {
+    if (auto fault = stateFault(state, hint)) {
       m.status = 3;
       m.error = RunError{k + 1, static_cast<double>(k + 1) * sc.dt, *fault};
       break;
     }
+    if (sc.joint_stops && applyJointStops(sc.arm, state)) ++m.joint_stop_steps;
     if (progress && k % progress_every == 0) progress(static_cast<double>(k) / static_cast<double>(n_steps));
+    if (options.stop && k % kStopPollSteps == 0 && options.stop()) {
+      m.stopped = true;
+      break;
+    }
   }
   m.trap_detected = cstate.nav.trap_detected;
   m.reached = inside && m.status == 0;
@@ -160,11 +222,15 @@ SimResult<N> simulate(const Scenario<N>& sc, const std::function<void(double)>& 
   if (m.overshoot) m.overshoot = std::max(*m.overshoot, 0.0);
   m.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  if (progress) progress(1.0);
-  return res;
+  if (progress && !m.stopped) progress(1.0);
+  return m;
 }
 
 template SimResult<2> simulate(const Scenario<2>&, const std::function<void(double)>&);
 template SimResult<3> simulate(const Scenario<3>&, const std::function<void(double)>&);
+template RunMetrics simulate(const Scenario<2>&, TrajectorySink<2>&, const SimOptions&);
+template RunMetrics simulate(const Scenario<3>&, TrajectorySink<3>&, const SimOptions&);
+template long recordedRows(const Scenario<2>&);
+template long recordedRows(const Scenario<3>&);
 
 }  // namespace impnav

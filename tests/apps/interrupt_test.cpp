@@ -5,6 +5,7 @@
 // trajectory.csv or summary.json, and nothing else but hidden temporary names.
 #include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <string>
@@ -160,7 +161,7 @@ TEST(Interrupt, KilledAtAnyMomentLeavesOldOrCompleteNeverPartial) {
       const bool is_new = csv == ref_csv && summary == ref_summary;
       EXPECT_TRUE(is_early || is_new) << "kill " << i << ": " << run << " is neither the earlier "
                                       << "run nor the complete new one";
-      EXPECT_EQ(test::filesUnder(run).size(), 2u);
+      EXPECT_EQ(test::filesUnder(run).size(), 3u);  // trajectory.csv, summary.json, .impnav-run
       expectOnlyHiddenBesides(out, run);
     } else {
       // Between the two renames: the earlier run whole under its hidden name.
@@ -175,6 +176,107 @@ TEST(Interrupt, KilledAtAnyMomentLeavesOldOrCompleteNeverPartial) {
   EXPECT_GT(killed, 0);
   RecordProperty("killed", killed);
   RecordProperty("completed", completed);
+}
+
+// Issue 18, item 4: Ctrl-C printed nothing and left the hidden `.NAME.tmp-PID/` behind. Now a
+// word on stderr, the temporary folder removed, exit status 130; for SIGTERM too.
+TEST(Interrupt, CtrlCSaysSoRemovesTheTemporaryFolderAndExits130) {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    const path dir = test::scratchDir() / std::to_string(sig);
+    const path file = dir / "long.yaml", out = dir / "out";
+    test::writeText(file, longScenario("long"));
+    const test::Child c = test::startCli({"run", file.string(), "--out", out.string(),
+                                          "--no-plots", "--quiet"}, dir);
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    int ws = 0;
+    ASSERT_EQ(::waitpid(c.pid, &ws, WNOHANG), 0) << "the run ended before the signal";
+    ASSERT_EQ(::kill(c.pid, sig), 0);
+    const test::CliResult r = test::waitCli(c, 30.0);
+    EXPECT_EQ(r.status, 130) << r.err;
+    EXPECT_EQ(r.signal, 0);
+    const std::string want = sig == SIGINT ? "impnav: interrupted (SIGINT): the run of 'long' stopped"
+                                           : "impnav: interrupted (SIGTERM): the run of 'long' stopped";
+    EXPECT_NE(r.err.find(want), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("removed its temporary folder"), std::string::npos) << r.err;
+    ASSERT_TRUE(test::fs::exists(out));
+    EXPECT_TRUE(test::fs::is_empty(out)) << "left behind: " << test::filesUnder(out).size()
+                                         << " files";
+  }
+}
+
+// Item 4: the runs finished before the interrupt are kept, and the message says which.
+TEST(Interrupt, CtrlCKeepsTheRunsFinishedBeforeIt) {
+  const path dir = test::scratchDir();
+  const path out = dir / "out";
+  test::writeText(dir / "a.yaml", shortScenario("a"));
+  test::writeText(dir / "b.yaml", longScenario("b"));
+  const test::Child c = test::startCli({"run", (dir / "a.yaml").string(), (dir / "b.yaml").string(),
+                                        "--out", out.string(), "--no-plots", "--quiet"}, dir);
+  // Wait until the first run is in place, then a little more.
+  for (int i = 0; i < 600 && !test::fs::exists(out / "a" / "summary.json"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ASSERT_EQ(::kill(c.pid, SIGINT), 0);
+  const test::CliResult r = test::waitCli(c, 30.0);
+  EXPECT_EQ(r.status, 130) << r.err;
+  EXPECT_NE(r.err.find("finished runs kept: " + (out / "a").string()), std::string::npos) << r.err;
+  EXPECT_TRUE(test::fs::exists(out / "a" / "trajectory.csv"));
+  EXPECT_FALSE(test::fs::exists(out / "b"));
+  expectOnlyHiddenBesides(out, out / "a");
+  for (const auto& e : test::fs::directory_iterator(out))
+    EXPECT_EQ(e.path().filename().string().rfind(".b.", 0), std::string::npos) << e.path();
+}
+
+// A pid that no process has now: a child that has already exited and been reaped.
+pid_t deadPid() {
+  const pid_t p = ::fork();
+  if (p == 0) ::_exit(0);
+  int ws = 0;
+  ::waitpid(p, &ws, 0);
+  return p;
+}
+
+// Item 4: `.NAME.tmp-PID/` folders of processes that no longer run were never removed. A later
+// run removes them, restores an earlier run a killed process had moved aside (`.NAME.old-PID`
+// with no NAME), and leaves alone those of live processes and folders holding foreign files.
+TEST(Interrupt, LaterRunsRemoveTemporaryFoldersOfDeadProcesses) {
+  const path dir = test::scratchDir();
+  const path out = dir / "out";
+  const std::string dead = std::to_string(deadPid()), alive = std::to_string(::getpid());
+  test::writeText(out / (".x.tmp-" + dead) / "trajectory.csv", "t,x\n0,1\n");
+  test::writeText(out / (".x.tmp-" + dead) / ".summary.json.tmp-7", "{");
+  test::writeText(out / (".y.tmp-" + alive) / "trajectory.csv", "t\n");
+  test::writeText(out / (".u.tmp-" + dead) / "mine.txt", "not impnav's\n");
+  test::writeText(out / (".z.old-" + dead) / "trajectory.csv", "t\n");
+  test::writeText(out / (".z.old-" + dead) / "summary.json", "{}\n");
+  test::writeText(dir / "s.yaml", shortScenario("s"));
+  const test::CliResult r = test::runCli(
+      {"run", (dir / "s.yaml").string(), "--out", out.string(), "--no-plots", "--quiet"}, dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_FALSE(test::fs::exists(out / (".x.tmp-" + dead)));
+  EXPECT_NE(r.err.find("removed " + (out / (".x.tmp-" + dead)).string()), std::string::npos) << r.err;
+  EXPECT_TRUE(test::fs::exists(out / (".y.tmp-" + alive) / "trajectory.csv"));
+  EXPECT_TRUE(test::fs::exists(out / (".u.tmp-" + dead) / "mine.txt"));
+  EXPECT_FALSE(test::fs::exists(out / (".z.old-" + dead)));
+  EXPECT_EQ(test::readText(out / "z" / "summary.json"), "{}\n");
+  EXPECT_NE(r.err.find("restored " + (out / "z").string()), std::string::npos) << r.err;
+}
+
+// Item 4 with SIGKILL (nothing can tidy up then): the next run into the same folder removes what
+// the killed one left.
+TEST(Interrupt, WhatAKilledRunLeftIsRemovedByTheNextRun) {
+  const path dir = test::scratchDir();
+  const path file = dir / "long.yaml", out = dir / "out";
+  test::writeText(file, longScenario("long"));
+  startAndKill(file, out, dir, 0.5);
+  ASSERT_FALSE(test::fs::is_empty(out)) << "the kill left nothing to tidy (test premise)";
+  test::writeText(dir / "s.yaml", shortScenario("s"));
+  const test::CliResult r = test::runCli(
+      {"run", (dir / "s.yaml").string(), "--out", out.string(), "--no-plots", "--quiet"}, dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::vector<std::string> left;
+  for (const auto& e : test::fs::directory_iterator(out)) left.push_back(e.path().filename());
+  EXPECT_EQ(left, std::vector<std::string>{"s"});
 }
 
 }  // namespace

@@ -220,6 +220,14 @@ const std::vector<BadInput>& badInputs() {
        "target.motion", "inside (or on) obstacles[0]"},
       // Names and combinations
       {"unsafe_name", std::string("name: ../evil\n") + kPlanar, "name", "not a safe folder name"},
+      // Issue 18, item 9: the length is counted in bytes, and the message says so (it said
+      // "characters" and refused 101 x e-acute, 202 bytes).
+      {"name_length_counted_in_bytes", "name: " + [] {
+         std::string s;
+         for (int i = 0; i < 101; ++i) s += "\xc3\xa9";
+         return s;
+       }() + "\n" + kPlanar,
+       "name", "1 to 200 bytes of UTF-8 (this one is 202;"},
       {"navigation_without_repulsion", std::string(kPlanar) + "controller: {navigation: "
                                                               "{gain: 1}}\n",
        "controller.navigation", "needs controller.repulsion"},

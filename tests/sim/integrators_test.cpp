@@ -282,5 +282,31 @@ TEST(Integrators, ClipTorqueClips) {
   }
 }
 
+// The mechanical joint stops (issue 18, item 10) are inelastic: a joint past its limit is put
+// back on it, its rate into the stop zeroed, its rate away from the stop kept; joints within
+// their limits are untouched.
+TEST(Integrators, JointStopIsInelastic) {
+  const ArmParameters<3> p = elbow3Parameters();  // q3 in [-2.13, 0]
+  PlantState<3> s;
+  s.q = Vec<3>(0.2, p.q_min[1] - 0.1, 0.05);
+  s.qd = Vec<3>(1.5, -2.0, 3.0);
+  EXPECT_TRUE(applyJointStops(p, s));
+  EXPECT_EQ(s.q, Vec<3>(0.2, p.q_min[1], p.q_max[2]));
+  EXPECT_EQ(s.qd, Vec<3>(1.5, 0.0, 0.0));
+  // On the stop and moving away from it: the rate is kept.
+  s.q[2] = p.q_max[2] + 1e-9;
+  s.qd[2] = -0.7;
+  EXPECT_TRUE(applyJointStops(p, s));
+  EXPECT_EQ(s.q[2], p.q_max[2]);
+  EXPECT_EQ(s.qd[2], -0.7);
+  PlantState<3> inside;
+  inside.q = Vec<3>(0.1, 0.2, -0.3);
+  inside.qd = Vec<3>(1, 2, 3);
+  const PlantState<3> before = inside;
+  EXPECT_FALSE(applyJointStops(p, inside));
+  EXPECT_EQ(inside.q, before.q);
+  EXPECT_EQ(inside.qd, before.qd);
+}
+
 }  // namespace
 }  // namespace impnav

@@ -1,9 +1,12 @@
 // Writers of a run's files: trajectory.csv and summary.json (docs/outputs.md).
 #pragma once
 
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "impnav/io/atomic_file.hpp"  // writeFileAtomically, for the writers of these files
@@ -19,5 +22,35 @@ std::string trajectoryCsv(const SimResult<N>& result);
 // summary.json as a JSON object (contract fields first, then impnav's additions).
 template <int N>
 nlohmann::ordered_json summaryJson(const Scenario<N>& scenario, const SimResult<N>& result);
+template <int N>
+nlohmann::ordered_json summaryJson(const Scenario<N>& scenario, const RunMetrics& metrics);
+
+// trajectory.csv written while the run goes on (a TrajectorySink for simulate()): the header at
+// once, then the rows through a 1 MiB buffer, so memory stays bounded whatever the run's length.
+// The bytes are those of trajectoryCsv(). Throws impnav::Error when the file cannot be written.
+template <int N>
+class TrajectoryCsvWriter final : public TrajectorySink<N> {
+ public:
+  explicit TrajectoryCsvWriter(const std::filesystem::path& file);
+  ~TrajectoryCsvWriter() override;  // closes the file (without reporting errors: call close())
+  TrajectoryCsvWriter(const TrajectoryCsvWriter&) = delete;
+  TrajectoryCsvWriter& operator=(const TrajectoryCsvWriter&) = delete;
+
+  void record(const StepRecord<N>& row) override;
+  void close();  // writes what is buffered and closes; throws impnav::Error on a failed write
+  long rows() const { return rows_; }
+  std::uint64_t bytesWritten() const { return bytes_; }  // so far, to the file [bytes]
+
+ private:
+  void flush();
+  std::filesystem::path file_;
+  std::FILE* f_ = nullptr;
+  fmt::memory_buffer buf_;
+  long rows_ = 0;
+  std::uint64_t bytes_ = 0;
+};
+
+// About how many bytes trajectory.csv of `rows` rows takes (an upper estimate) [bytes].
+std::uint64_t expectedTrajectoryBytes(int dof, bool obstacles, long rows);
 
 }  // namespace impnav

@@ -32,6 +32,28 @@ Vec<N> clipTorque(const ArmParameters<N>& params, const Vec<N>& tau) {
   return tau.cwiseMax(-params.tau_max).cwiseMin(params.tau_max);
 }
 
+// The arm's mechanical joint stops, at its joint limits [q_min, q_max]: an inelastic stop. A joint
+// that has passed its limit over the step is put back on it and its rate into the stop is zeroed
+// (the rate away from the stop is kept: the arm leaves the stop freely). No bounce, no stop
+// stiffness; the controller's joint-limit dampers (control/joint_limits.hpp) are unchanged.
+// Returns whether any joint was stopped. Allocates nothing.
+template <int N>
+bool applyJointStops(const ArmParameters<N>& params, PlantState<N>& state) {
+  bool stopped = false;
+  for (int i = 0; i < N; ++i) {
+    if (state.q[i] > params.q_max[i]) {
+      state.q[i] = params.q_max[i];
+      if (state.qd[i] > 0.0) state.qd[i] = 0.0;
+      stopped = true;
+    } else if (state.q[i] < params.q_min[i]) {
+      state.q[i] = params.q_min[i];
+      if (state.qd[i] < 0.0) state.qd[i] = 0.0;
+      stopped = true;
+    }
+  }
+  return stopped;
+}
+
 // Advances the state by dt with the torque τ the actuators apply (already clipped). Returns the
 // acceleration at the start of the step [rad/s^2]. Allocates nothing. Uses forwardDynamicsFast
 // (arm_terms.hpp: the closed forms of the built-in arms, the generic algorithms otherwise).

@@ -24,6 +24,9 @@ struct Scenario {
   std::string source;        // the file it came from ("" when built in code)
 
   ArmParameters<N> arm;      // the plant: `robot` (model + overrides)
+  // `robot.joint_stops`: the plant's joints stop mechanically at the joint limits (an inelastic
+  // stop, sim/integrators.hpp applyJointStops); false lets them pass (the thesis' simulation).
+  bool joint_stops = true;
 
   Vec<N> start_q = Vec<N>::Zero();  // resolved start joints [rad] (IK when `start` is a point)
   Vec<N> start_x = Vec<N>::Zero();  // the start tool point [m]

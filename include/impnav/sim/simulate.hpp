@@ -1,8 +1,10 @@
 // The closed loop of one scenario: sense → control → actuators → dynamics → integrate → check.
 //
-// The plant is always the arm as specified (the scenario's `robot`); the controller uses that
-// same Model and compensates what `controller.compensation` says (the errors of its model,
-// e.g. a scaled inertia, are parameters of the controller, not a second Model). Every step is
+// The plant is always the arm as specified (the scenario's `robot`), with its mechanical joint
+// stops at the joint limits unless `robot.joint_stops: false` (integrators.hpp applyJointStops);
+// the controller uses that same Model and compensates what `controller.compensation` says (the
+// errors of its model, e.g. a scaled inertia, are parameters of the controller, not a second
+// Model). Every step is
 // checked: a state that stops being finite, or a joint rate beyond kMaxJointRate, ends the run
 // with status 3 and a reason; nothing non-finite is ever recorded.
 #pragma once
@@ -60,6 +62,9 @@ struct RunMetrics {
   std::array<long, kFlagCount> flag_steps{};  // steps with each flag
   int status = 0;                        // 0 ran to its end, 3 blew up
   std::optional<RunError> error;
+  bool stopped = false;                  // ended early by SimOptions::stop (not a result)
+  long joint_stop_steps = 0;             // steps after which a joint was on its stop (not in
+                                         // summary.json: the console line says it)
 };
 
 template <int N>
@@ -68,9 +73,38 @@ struct SimResult {
   RunMetrics metrics;
 };
 
-// Runs the scenario. `progress` (may be empty) gets the fraction done now and then.
+// Receives the recorded rows while the run goes on (the first step, every record_every-th, the
+// last, and a failing step), so that a run's memory does not grow with its length.
+template <int N>
+class TrajectorySink {
+ public:
+  virtual ~TrajectorySink() = default;
+  virtual void record(const StepRecord<N>& row) = 0;
+};
+
+struct SimOptions {
+  std::function<void(double)> progress;  // gets the fraction done now and then; may be empty
+  // Polled every kStopPollSteps steps; when it returns true the run ends there, with
+  // RunMetrics::stopped set (the caller discards it: an interrupt). May be empty.
+  std::function<bool()> stop;
+};
+
+inline constexpr long kStopPollSteps = 1024;
+
+// Runs the scenario, handing each recorded row to `sink` as it is made; the metrics are computed
+// on the fly. Memory does not depend on the number of steps.
+template <int N>
+RunMetrics simulate(const Scenario<N>& scenario, TrajectorySink<N>& sink,
+                    const SimOptions& options = {});
+
+// Runs the scenario and keeps every recorded row in memory (library users, tests). `progress`
+// (may be empty) gets the fraction done now and then.
 template <int N>
 SimResult<N> simulate(const Scenario<N>& scenario,
                       const std::function<void(double)>& progress = {});
+
+// The number of rows a run records when it reaches its end (header not counted).
+template <int N>
+long recordedRows(const Scenario<N>& scenario);
 
 }  // namespace impnav
