@@ -181,5 +181,36 @@ TEST(RunDataSafety, NameOf200BytesRuns) {
   EXPECT_TRUE(test::fs::exists(out / name / "summary.json"));
 }
 
+// Item 10: torque limits below what holds the arm up ran to "done" with no word. Now a warning
+// at load naming the joint, the torque it needs and its limit, and a console line that says the
+// run did not reach and that joints rested on their stops; exit 0 (the run is valid).
+TEST(RunConsole, WeakTorqueLimitsWarnAndTheLineSaysNotReached) {
+  const path dir = test::scratchDir(), out = dir / "out";
+  test::writeText(dir / "weak.yaml", "robot: {model: elbow3, torque_limits: [2, 8, 3]}\n"
+                                     "start: [0.45, 0.20, 0.25]\ntarget: [0.30, 0.20, 0.30]\n"
+                                     "simulation: {duration: 5}\n");
+  const CliResult r = test::runCli(
+      {"run", (dir / "weak.yaml").string(), "--out", out.string(), "--no-plots"}, dir);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("impnav: weak: warning: robot.torque_limits cannot hold the start pose "
+                       "against gravity (joint 2 needs "),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("its limit is 8 N m"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("weak: done, did NOT reach the target (final error "), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("joints on their stops in "), std::string::npos) << r.err;
+
+  // A scenario that reaches says so, with no warning.
+  test::writeText(dir / "fine.yaml", "name: fine\nrobot: {model: planar2}\nstart: [0.45, 0.10]\n"
+                                     "target: [0.20, 0.35]\nsimulation: {duration: 10}\n");
+  const CliResult f = test::runCli(
+      {"run", (dir / "fine.yaml").string(), "--out", out.string(), "--no-plots"}, dir);
+  EXPECT_EQ(f.status, 0) << f.err;
+  EXPECT_EQ(f.err.find("warning"), std::string::npos) << f.err;
+  EXPECT_NE(f.err.find("fine: done, reached the target at t = "), std::string::npos) << f.err;
+  EXPECT_EQ(f.err.find("stops"), std::string::npos) << f.err;
+}
+
 }  // namespace
 }  // namespace impnav
