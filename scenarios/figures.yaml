@@ -3,8 +3,8 @@
 # Every run is a scenario file in the folder `scenarios` names (relative to this file),
 # scenarios/thesis/<run>.yaml, and the name of its run folder. The manifest sits outside that
 # folder, so `impnav run scenarios/thesis/*.yaml` runs every thesis scenario. Checks compare a field of the run's summary.json (docs/outputs.md) with a value or
-# with a field of another run. The thresholds turn the thesis' words (shared/spec/
-# thesis-figures.md) into numbers; the thesis' times depend on start and target points it did not
+# with a field of another run. The thresholds turn the thesis' words (docs/thesis-results.md)
+# into numbers; the thesis' times depend on start and target points it did not
 # print, so they are sanity ranges, not exact bars.
 title: "impnav: the thesis' figures, reproduced"
 scenarios: thesis

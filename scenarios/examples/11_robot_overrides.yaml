@@ -1,5 +1,5 @@
 # Every physical parameter of the built-in arm can be overridden under `robot:`; what is not
-# given keeps the value of shared/spec/robots.md.
+# given keeps the value of docs/arms.md.
 description: >-
   A heavier elbow3 with a 0.5 kg payload, friction, its own limits and one unlimited joint.
 robot:

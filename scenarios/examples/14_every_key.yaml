@@ -1,4 +1,4 @@
-# The example of the file contract (shared/spec/scenario.md) with every key it names; only the
+# The example of the file contract (docs/scenario-format.md) with every key it names; only the
 # name differs, so that it does not collide with the thesis scenario fig4_2_4.
 name: contract_example
 description: >-

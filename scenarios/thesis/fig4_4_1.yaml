@@ -5,7 +5,7 @@ description: >-
   One joint reaches its limit, the commanded Cartesian force is scaled along its own direction so
   that the other torques are recomputed and none exceeds its limit, and the tool moves on a
   straight line to the target in about 4 s. In the thesis the saturating joint is joint 3 (the
-  elbow); with the arm of shared/spec/robots.md it is joint 2 (the shoulder, which carries both
+  elbow); with the arm of docs/arms.md it is joint 2 (the shoulder, which carries both
   links and most of the gravity load): joint 3 would saturate first only for a commanded
   acceleration above about 5 m/s^2, an error of more than 1.3 m at K = 4, which does not fit in
   the work volume (see docs/thesis-results.md). Our points: a long 0.68 m move from low and out to

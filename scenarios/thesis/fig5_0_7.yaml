@@ -4,7 +4,7 @@ description: >-
   not compensate gravity (Gx = 0): the attraction of K = 4 per unit mass is far too weak to hold
   the arm up, so it falls away from its path and never reaches the target. The caption's points
   are (X, Y, Z)p = (0.5, 0.3, 0.35) and (X, Y, Z)H = (0.3, 0.2, 0.25); we start at P and aim at H.
-  P is 0.6046 m from the shoulder, 4.6 mm beyond the reach of the arm of shared/spec/robots.md (L2
+  P is 0.6046 m from the shoulder, 4.6 mm beyond the reach of the arm of docs/arms.md (L2
   + L3 = 0.6 m), so our start is P pulled 1 cm toward the shoulder, (0.492, 0.295, 0.347). The arm
   falls through its stretched singularity (the damped inverse keeps the torques bounded) and hangs
   far below the target.

@@ -34,6 +34,7 @@ bool endsWith(const std::string& s, const std::string& end) {
 // The names an older impnav (without the marker) wrote into a run folder.
 bool legacyRunFile(const std::string& name) {
   return name == "trajectory.csv" || name == "summary.json" || name == "plot.gp" ||
+         name == "view.html" ||
          endsWith(name, ".png") || endsWith(name, ".svg");
 }
 

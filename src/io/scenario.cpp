@@ -1,5 +1,4 @@
-// Loading and validating scenario files (shared/spec/scenario.md; user docs:
-// docs/scenario-format.md).
+// Loading and validating scenario files (docs/scenario-format.md).
 //
 // The YAML is walked along the schema, never the other way round: every mapping is checked for
 // unknown and duplicate keys before any of its values is read, every scalar is parsed strictly (no

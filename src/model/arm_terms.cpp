@@ -2,7 +2,7 @@
 // structure (hasClosedForm), and the generic fallback.
 //
 // Both are derived from the Lagrangian L = T − V of the chain (not from the printed equations of
-// thesis Appendix A, which carry transcription errors: shared/spec/robots.md):
+// thesis Appendix A, which carry transcription errors: docs/arms.md):
 //   M(q)        from T = ½ q̇ᵀ M q̇, body by body: ½ m |v_com|² + ½ ωᵀ I ω;
 //   C(q, q̇) q̇   from the Christoffel symbols of M:
 //                 (C q̇)_i = Σ_jk (∂M_ij/∂q_k − ½ ∂M_jk/∂q_i) q̇_j q̇_k;

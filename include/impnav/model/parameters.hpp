@@ -1,6 +1,6 @@
 // The physical description of an arm, before it is turned into a kinematic chain.
 //
-// These are the numbers of shared/spec/robots.md (and what a scenario may override). A Model
+// These are the numbers of docs/arms.md (and what a scenario may override). A Model
 // (model.hpp) is built from them once; the algorithms only ever see the Model.
 #pragma once
 
@@ -41,7 +41,7 @@ struct ArmParameters {
   Vec<N> coulomb = Vec<N>::Zero();   // Coulomb friction c, tau_f = c sign(qd) [N m]
 };
 
-// The arms of shared/spec/robots.md with their default parameters.
+// The arms of docs/arms.md with their default parameters.
 ArmParameters<2> planar2Parameters();
 ArmParameters<3> elbow3Parameters();
 
