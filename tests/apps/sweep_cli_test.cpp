@@ -171,10 +171,10 @@ TEST(SweepIssue18, TenMillionRunsSayTheSizeStreamRunsCsvAndKeepMemoryFlat) {
   const KillOnExit guard{c.pid};
   // Rows reach the disk within seconds of the start.
   ASSERT_TRUE(waitForFile(hiddenRunsCsv(out, c.pid), 64u << 10, 30.0)) << readText(c.err_file);
-  const long rss0 = residentKiB(c.pid);
+  [[maybe_unused]] const long rss0 = residentKiB(c.pid);
   const std::uintmax_t size0 = fs::file_size(hiddenRunsCsv(out, c.pid));
   std::this_thread::sleep_for(std::chrono::seconds(2));
-  const long rss1 = residentKiB(c.pid);
+  [[maybe_unused]] const long rss1 = residentKiB(c.pid);
   const std::uintmax_t size1 = fs::file_size(hiddenRunsCsv(out, c.pid));
   ASSERT_EQ(::kill(c.pid, SIGINT), 0);
   const CliResult r = waitCli(c, 60.0);
