@@ -6,6 +6,8 @@
 //   BM_ChainDynamics_panda     kinematics + M (CRBA) + bias (RNEA) + q̈ (Cholesky)
 //   BM_MjStep_panda            one mj_step (semi-implicit Euler), from the same state each time
 //   BM_ChainImpedance_panda    the control step alone (control/chain_impedance.hpp: Λ, null space)
+//   BM_ChainImpedance6D_panda  the same with a pose target (control/chain_pose_impedance.hpp:
+//                              orientation error, 6 x 6 Λ by eigen-decomposition, 6-D null space)
 //   BM_ClosedLoopStep_panda    control step + plant q̈ + semi-implicit Euler, no obstacles
 //   BM_ClosedLoopStep_panda_shared   the same with the plant = the controller's model, so the
 //                              plant's q̈ reuses the controller's M factor and bias
@@ -20,6 +22,7 @@
 
 #include "bench_arms.hpp"
 #include "impnav/control/chain_impedance.hpp"
+#include "impnav/core/rotation.hpp"
 #include "impnav/model/chain_forward_dynamics.hpp"
 #include "impnav/model/chain_kinematics.hpp"
 #include "impnav/model/chain_loader.hpp"
@@ -123,6 +126,29 @@ void BM_ChainImpedance_panda(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ChainImpedance_panda);
+
+void BM_ChainImpedance6D_panda(benchmark::State& state) {
+  const Chain arm = loadBundledArm("panda");
+  ChainImpedanceData c = makeChainImpedanceData(arm);
+  ChainImpedanceParams p;
+  PandaState s;
+  p.posture = s.q;
+  p.nullspace_stiffness = 2.0;
+  ChainTarget t = pandaTarget();
+  t.orientation = ChainOrientationTarget{rotationFromRpy(Vec3(kPi, 0.0, 0.3)), Vec3::Zero(),
+                                         Vec3::Zero()};  // gripper pointing down
+  chainImpedanceTorque(arm, p, c, s.q, s.qd, t);
+  if (c.singular) {
+    state.SkipWithError("the benchmark state is near a singularity: not the regular 6-D step");
+    return;
+  }
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(s.q);
+    chainImpedanceTorque(arm, p, c, s.q, s.qd, t);
+    benchmark::DoNotOptimize(c.tau);
+  }
+}
+BENCHMARK(BM_ChainImpedance6D_panda);
 
 void BM_ClosedLoopStep_panda(benchmark::State& state) {
   const Chain arm = loadBundledArm("panda");

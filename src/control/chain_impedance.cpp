@@ -21,25 +21,16 @@ ChainImpedanceData makeChainImpedanceData(const Chain& model) {
   d.tau_limits = ChainVec::Zero(n);
   d.tau = ChainVec::Zero(n);
   d.scratch = ChainVec::Zero(n);
+  d.pose = makeChainPoseData(n);
   return d;
 }
 
-void chainImpedanceTorque(const Chain& model, const ChainImpedanceParams& p, ChainImpedanceData& d,
-                          const ChainVec& q, const ChainVec& qd, const ChainTarget& target) {
-  const int n = model.dof;
+namespace {
+
+// The 3-D task: Λ = (J M⁻¹ Jᵀ)⁻¹ damped near singularities, τ_task = Jᵀ Λ (F − J̇ q̇) (without
+// C q̇ + G), J̄ and the projector P.
+void threeDTask(const ChainImpedanceParams& p, ChainImpedanceData& d, int n) {
   ChainData& m = d.model;
-  chainKinematics(model, m, q);
-  chainJacobians(model, m);
-  chainJdotQd(model, m, qd);
-  chainMassMatrix(model, m);
-  chainBias(model, m, qd);  // C q̇ + G
-  m.llt.compute(m.M);
-
-  d.x = m.tool_p;
-  d.xdot = m.J * qd;
-  d.F = p.stiffness * (target.position - d.x) + p.damping * (target.velocity - d.xdot) +
-        target.acceleration;
-
   // Λ = (J M⁻¹ Jᵀ)⁻¹, damped near singularities.
   d.MinvJt = m.J.transpose();
   m.llt.solveInPlace(d.MinvJt);
@@ -59,6 +50,39 @@ void chainImpedanceTorque(const Chain& model, const ChainImpedanceParams& p, Cha
   Vec3 a = d.F;
   if (p.coriolis) a -= m.Jdot_qd;
   d.tau_task = m.J.transpose() * (d.Lambda * a);
+  d.Jbar = d.MinvJt * d.Lambda;
+  d.P.setIdentity(n, n);
+  d.P.noalias() -= m.J.transpose() * d.Jbar.transpose();
+}
+
+}  // namespace
+
+void chainImpedanceTorque(const Chain& model, const ChainImpedanceParams& p, ChainImpedanceData& d,
+                          const ChainVec& q, const ChainVec& qd, const ChainTarget& target) {
+  const int n = model.dof;
+  ChainData& m = d.model;
+  chainKinematics(model, m, q);
+  chainJacobians(model, m);
+  chainJdotQd(model, m, qd);
+  chainMassMatrix(model, m);
+  chainBias(model, m, qd);  // C q̇ + G
+  m.llt.compute(m.M);
+
+  d.x = m.tool_p;
+  d.xdot = m.J * qd;
+  d.F = p.stiffness * (target.position - d.x) + p.damping * (target.velocity - d.xdot) +
+        target.acceleration;
+
+  d.pose_task = target.orientation.has_value();
+  if (d.pose_task) {
+    chainPoseTask(m, qd, d.F, *target.orientation, p.orientation, p.singular_threshold,
+                  p.max_damping2, p.coriolis, d.pose, d.tau_task, d.P);
+    d.lambda2 = d.pose.lambda2;
+  } else {
+    threeDTask(p, d, n);
+  }
+  d.singular = d.lambda2 > 0.0;
+
   if (p.coriolis && p.gravity) {
     d.tau_task += m.bias;
   } else if (p.gravity || p.coriolis) {
@@ -70,10 +94,7 @@ void chainImpedanceTorque(const Chain& model, const ChainImpedanceParams& p, Cha
     else d.tau_task += d.scratch - m.bias;
   }
 
-  // Null space: τ_null = P M (Kn (q_p − q) − Dn q̇), P = I − Jᵀ J̄ᵀ.
-  d.Jbar = d.MinvJt * d.Lambda;
-  d.P.setIdentity(n, n);
-  d.P.noalias() -= m.J.transpose() * d.Jbar.transpose();
+  // Null space: τ_null = P M (Kn (q_p − q) − Dn q̇), P from the task above.
   d.scratch = -p.nullspace_damping * qd;
   if (p.posture.size() == n && p.nullspace_stiffness > 0.0)
     d.scratch += p.nullspace_stiffness * (p.posture - q);

@@ -16,11 +16,18 @@
 // the null-space motion of a redundant arm is damped (it would drift otherwise).
 // Joint-limit dampers (thesis 3.3.1): a joint outside its limits gets −Kq q̇_i on top.
 // Torque clipping: every τ_i is clipped to the joint's effort limit (the actuators could not do more).
+// Pose targets: when the target has an orientation the task is the full 6-D pose
+// (chain_pose_impedance.hpp: F gets the orientation part Ko e_R + Bo (ω_d − ω) + ω̇_d, Λ is the
+// 6 x 6 (J6 M⁻¹ J6ᵀ)⁻¹, J̄ and P are those of J6); the null space, the joint-limit dampers and
+// the clipping are the same. Without an orientation every number is the 3-D one above.
 // Everything is computed in a workspace allocated once (ChainImpedanceData): no heap, no I/O.
 #pragma once
 
+#include <optional>
+
 #include <Eigen/Dense>
 
+#include "impnav/control/chain_pose_impedance.hpp"
 #include "impnav/model/chain.hpp"
 
 namespace impnav {
@@ -30,12 +37,13 @@ using ChainTaskMatrix = Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxChainJoi
 struct ChainImpedanceParams {
   double stiffness = 4.0;             // K [1/s^2] (per unit Cartesian mass)
   double damping = 4.0;               // B [1/s]
+  ChainPoseGains orientation;         // Ko, Bo: used when the target has an orientation
   double nullspace_stiffness = 0.0;   // Kn [1/s^2], toward `posture` (0: damping only)
   double nullspace_damping = 3.0;     // Dn [1/s]
   ChainVec posture;                   // q_posture (n) [rad]; empty = none
   double joint_limit_damping = 10.0;  // Kq [N m s/rad]; 0 = off
-  double singular_threshold = 1e-3;   // ε on the eigenvalues of J M⁻¹ Jᵀ [1/kg]
-  double max_damping2 = 1e-3;         // λmax² [1/kg]: Λ ≤ 1/(λ² ...) near singularities
+  double singular_threshold = 1e-3;   // ε on the eigenvalues of J M⁻¹ Jᵀ (J6 M⁻¹ J6ᵀ) [1/kg]
+  double max_damping2 = 1e-3;         // λmax² > 0 [1/kg]: Λ ≤ 1/min(ε, λmax²) near singularities
   bool gravity = true;                // compensate G
   bool coriolis = true;               // compensate C q̇ and the J̇ q̇ term
   bool clip = true;                   // clip τ to the joints' effort limits
@@ -45,6 +53,7 @@ struct ChainTarget {
   Vec3 position = Vec3::Zero();       // x_d [m]
   Vec3 velocity = Vec3::Zero();       // ẋ_d [m/s]
   Vec3 acceleration = Vec3::Zero();   // ẍ_d [m/s^2]
+  std::optional<ChainOrientationTarget> orientation;  // R_d, ω_d, ω̇_d; none = 3-D task
 };
 
 struct ChainImpedanceData {
@@ -52,16 +61,19 @@ struct ChainImpedanceData {
   Vec3 x = Vec3::Zero();              // tool point [m]
   Vec3 xdot = Vec3::Zero();           // tool velocity J q̇ [m/s]
   Vec3 F = Vec3::Zero();              // commanded tool acceleration [m/s^2]
-  Mat3 A = Mat3::Zero();              // J M⁻¹ Jᵀ [1/kg]
-  Mat3 Lambda = Mat3::Zero();         // task-space inertia Λ [kg]
-  double lambda2 = 0.0;               // damping used on A (0 = exact inverse) [1/kg]
-  ChainTaskMatrix MinvJt;             // M⁻¹ Jᵀ (n x 3)
+  Mat3 A = Mat3::Zero();              // J M⁻¹ Jᵀ [1/kg] (3-D task only)
+  Mat3 Lambda = Mat3::Zero();         // task-space inertia Λ [kg] (3-D task only)
+  double lambda2 = 0.0;               // damping used on A or pose.A (0 = exact inverse) [1/kg]
+  ChainTaskMatrix MinvJt;             // M⁻¹ Jᵀ (n x 3) (3-D task only)
   ChainTaskMatrix Jbar;               // dynamically consistent inverse J̄ = M⁻¹ Jᵀ Λ (n x 3)
-  ChainMat P;                         // null-space projector I − Jᵀ J̄ᵀ (n x n)
+  ChainMat P;                         // null-space projector I − Jᵀ J̄ᵀ (or of J6) (n x n)
+  ChainPoseData pose;                 // the 6-D task's terms (target with an orientation)
+  bool pose_task = false;             // the last step was a 6-D pose task
   ChainVec tau_task, tau_null, tau_limits, tau;  // the parts and the total (clipped) [N m]
   ChainVec scratch;
   bool limits_active = false;         // a joint-limit damper acted
   bool clipped = false;               // a torque was clipped
+  bool singular = false;              // near a singularity: Λ was damped (lambda2 > 0)
 };
 
 ChainImpedanceData makeChainImpedanceData(const Chain& model);

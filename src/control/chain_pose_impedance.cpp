@@ -1,0 +1,62 @@
+#include "impnav/control/chain_pose_impedance.hpp"
+
+#include <algorithm>
+
+#include "impnav/core/rotation.hpp"
+
+namespace impnav {
+
+ChainPoseData makeChainPoseData(int dof) {
+  ChainPoseData d;
+  d.J6 = ChainPoseJacobian::Zero(6, dof);
+  d.MinvJt = ChainPoseTaskMatrix::Zero(dof, 6);
+  d.Jbar = ChainPoseTaskMatrix::Zero(dof, 6);
+  return d;
+}
+
+void chainPoseTask(const ChainData& m, const ChainVec& qd, const Vec3& F_position,
+                   const ChainOrientationTarget& target, const ChainPoseGains& gains,
+                   double singular_threshold, double max_damping2, bool coriolis,
+                   ChainPoseData& d, ChainVec& tau_task, ChainMat& P) {
+  const int n = static_cast<int>(qd.size());
+  d.J6.topRows<3>() = m.J;
+  d.J6.bottomRows<3>() = m.Jr;
+
+  d.rotation_error = orientationError(target.rotation, m.tool_R);
+  d.rotation_angle = d.rotation_error.norm();
+  d.omega = m.Jr * qd;
+  d.F.head<3>() = F_position;
+  d.F.tail<3>() = gains.stiffness * d.rotation_error +
+                  gains.damping * (target.angular_velocity - d.omega) +
+                  target.angular_acceleration;
+
+  // Λ = (J6 M⁻¹ J6ᵀ)⁻¹ from the eigen-decomposition of A, damped near singularities.
+  d.MinvJt = d.J6.transpose();
+  m.llt.solveInPlace(d.MinvJt);
+  d.A.noalias() = d.J6 * d.MinvJt;
+  d.A = 0.5 * (d.A + d.A.transpose());
+  Eigen::SelfAdjointEigenSolver<Mat6> eig(d.A);
+  d.sigma = eig.eigenvalues();
+  const double sigma_min = std::max(d.sigma[0], 0.0);
+  d.lambda2 = 0.0;
+  if (sigma_min < singular_threshold) {
+    const double r = sigma_min / singular_threshold;
+    d.lambda2 = max_damping2 * (1.0 - r * r);
+  }
+  Vec6 inv;
+  for (int i = 0; i < 6; ++i) inv[i] = 1.0 / (std::max(d.sigma[i], 0.0) + d.lambda2);
+  d.Lambda.noalias() = eig.eigenvectors() * inv.asDiagonal() * eig.eigenvectors().transpose();
+
+  Vec6 a = d.F;
+  if (coriolis) {
+    a.head<3>() -= m.Jdot_qd;
+    a.tail<3>() -= m.Jrdot_qd;
+  }
+  tau_task.noalias() = d.J6.transpose() * (d.Lambda * a);
+
+  d.Jbar.noalias() = d.MinvJt * d.Lambda;
+  P.setIdentity(n, n);
+  P.noalias() -= d.J6.transpose() * d.Jbar.transpose();
+}
+
+}  // namespace impnav
