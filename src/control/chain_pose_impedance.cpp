@@ -35,17 +35,20 @@ void chainPoseTask(const ChainData& m, const ChainVec& qd, const Vec3& F_positio
   m.llt.solveInPlace(d.MinvJt);
   d.A.noalias() = d.J6 * d.MinvJt;
   d.A = 0.5 * (d.A + d.A.transpose());
-  Eigen::SelfAdjointEigenSolver<Mat6> eig(d.A);
-  d.sigma = eig.eigenvalues();
-  const double sigma_min = std::max(d.sigma[0], 0.0);
+  // σmin > ε exactly when A − ε I is positive definite: one Cholesky factorisation decides, and
+  // the eigenvalues (the costly part) are computed only near a singularity.
   d.lambda2 = 0.0;
-  if (sigma_min < singular_threshold) {
-    const double r = sigma_min / singular_threshold;
-    d.lambda2 = max_damping2 * (1.0 - r * r);
+  d.sigma_min = singular_threshold;
+  const Eigen::LLT<Mat6> regular(d.A - singular_threshold * Mat6::Identity());
+  if (regular.info() != Eigen::Success) {
+    const Eigen::SelfAdjointEigenSolver<Mat6> eig(d.A, Eigen::EigenvaluesOnly);
+    d.sigma_min = std::max(eig.eigenvalues()[0], 0.0);
+    if (d.sigma_min < singular_threshold) {
+      const double r = d.sigma_min / singular_threshold;
+      d.lambda2 = max_damping2 * (1.0 - r * r);
+    }
   }
-  Vec6 inv;
-  for (int i = 0; i < 6; ++i) inv[i] = 1.0 / (std::max(d.sigma[i], 0.0) + d.lambda2);
-  d.Lambda.noalias() = eig.eigenvectors() * inv.asDiagonal() * eig.eigenvectors().transpose();
+  d.Lambda = (d.A + d.lambda2 * Mat6::Identity()).llt().solve(Mat6::Identity());
 
   Vec6 a = d.F;
   if (coriolis) {

@@ -365,7 +365,7 @@ TEST(ChainPoseImpedance, NearAWristSingularityTorquesStayBoundedAndTheFlagIsRais
   chainImpedanceTorque(arm, p, c, q, qd, target);
   EXPECT_TRUE(c.singular);
   EXPECT_GT(c.lambda2, 0.0);
-  EXPECT_LT(c.pose.sigma[0], p.singular_threshold);
+  EXPECT_LT(c.pose.sigma_min, p.singular_threshold);
   EXPECT_TRUE(c.tau.allFinite());
   // Λ ≤ 1 / min(ε, λmax²) in every direction
   Eigen::SelfAdjointEigenSolver<Mat6> eig(c.pose.Lambda);

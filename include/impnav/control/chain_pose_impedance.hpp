@@ -50,7 +50,7 @@ struct ChainPoseData {
   Vec3 omega = Vec3::Zero();          // ω = Jr q̇ [rad/s]
   Vec6 F = Vec6::Zero();              // commanded [ẍ; ω̇] [m/s^2; rad/s^2]
   Mat6 A = Mat6::Zero();              // J6 M⁻¹ J6ᵀ
-  Vec6 sigma = Vec6::Zero();          // eigenvalues of A, ascending
+  double sigma_min = 0.0;             // min(σmin, ε): the smallest eigenvalue of A when below ε
   Mat6 Lambda = Mat6::Zero();         // Λ, damped near singularities
   double lambda2 = 0.0;               // damping used (0 = exact inverse)
   ChainPoseTaskMatrix MinvJt;         // M⁻¹ J6ᵀ (n x 6)
