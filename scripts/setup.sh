@@ -22,6 +22,7 @@ packages=(
   chromium                 # the report's browser test
   nodejs npm               # drives Chromium in the browser test (playwright-core)
   clang libclang-rt-14-dev # sanitizers and libFuzzer
+  pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module (python/) and its tests
 )
 
 missing=()
