@@ -206,7 +206,7 @@ call to the next; reset() forgets it.)doc")
               py::array_t<double> tau(n);
               double* taup = tau.mutable_data();
               with<ControllerN>(*c.impl, [&](auto& ctl) { ctl.step(qp, qdp, t, dt, taup); });
-              return std::move(tau);
+              return tau;
             }
             double* taup = output(out, n);
             with<ControllerN>(*c.impl, [&](auto& ctl) { ctl.step(qp, qdp, t, dt, taup); });
