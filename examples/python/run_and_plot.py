@@ -24,11 +24,12 @@ def python_loop(path):
     ctl, plant = impnav.Controller(path), impnav.Plant(path)
     tau = np.zeros(ctl.dof)
     qs = []
-    steps = round(ctl.duration / ctl.dt)
+    dt = ctl.dt  # a local: every attribute read is a call into the module
+    steps = round(ctl.duration / dt)
     for k in range(steps + 1):
         q = plant.q
         qs.append(q)
-        ctl.step(q, plant.qd, k * ctl.dt, ctl.dt, out=tau)
+        ctl.step(q, plant.qd, k * dt, dt, tau)  # tau written in place
         if k < steps:
             plant.step(tau)
     return np.array(qs)

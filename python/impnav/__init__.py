@@ -13,7 +13,6 @@ Bad input raises ``ValueError`` with the message the command line prints.
 
 from __future__ import annotations
 
-import csv
 import json
 import os
 import tempfile
@@ -23,6 +22,7 @@ from typing import Any, Dict, Optional, Union
 import numpy as np
 
 from ._core import Arm, Controller, Plant, __version__, inspect
+from ._core import read_trajectory_columns as _read_columns
 from ._core import run_into as _run_into
 from ._core import sweep_into as _sweep_into
 
@@ -31,27 +31,15 @@ __all__ = ["Arm", "Controller", "Plant", "RunResult", "SweepResult", "inspect", 
 
 Source = Union[str, "os.PathLike[str]", Dict[str, Any]]
 
-# trajectory.csv's text columns (docs/outputs.md); every other column is a number.
-_TEXT_COLUMNS = ("mode", "flags")
-
-
 def read_trajectory(path: Union[str, "os.PathLike[str]"]) -> Dict[str, np.ndarray]:
     """A run's trajectory.csv as numpy arrays by column name.
 
     Number columns are float64 (an empty cell, e.g. ``clearance`` without obstacles, is NaN);
     ``mode`` and ``flags`` are arrays of str.
     """
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    header, body = rows[0], rows[1:]
     columns: Dict[str, np.ndarray] = {}
-    for i, name in enumerate(header):
-        cells = [r[i] for r in body]
-        if name in _TEXT_COLUMNS:
-            columns[name] = np.array(cells, dtype=str)
-        else:
-            columns[name] = np.array([float(c) if c != "" else np.nan for c in cells],
-                                     dtype=np.float64)
+    for name, values in _read_columns(os.fspath(path)).items():
+        columns[name] = np.array(values, dtype=str) if isinstance(values, list) else values
     return columns
 
 

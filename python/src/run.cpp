@@ -2,8 +2,14 @@
 // (io/run.hpp) and Sweep (sweep/sweep.hpp), the code behind `impnav run` and `impnav sweep`, so
 // the files they write are those of the CLI. Any scenario the loader takes runs (whatever
 // AnyScenario holds). The GIL is released while they run.
+#include <charconv>
+#include <fstream>
+#include <limits>
 #include <optional>
+#include <sstream>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <fmt/format.h>
 #include <pybind11/stl.h>
@@ -69,6 +75,70 @@ py::dict sweepInto(const py::object& spec, const std::string& out, std::optional
   return d;
 }
 
+// trajectory.csv (docs/outputs.md) by column: numbers as float64 arrays (an empty cell is NaN),
+// the text columns `mode` and `flags` as lists of str.
+py::dict readTrajectory(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw Error(fmt::format("{}: cannot read", path));
+  std::stringstream ss;
+  ss << f.rdbuf();
+  const std::string text = ss.str();
+  std::string_view rest(text);
+  const auto nextLine = [&rest]() {
+    const std::size_t end = rest.find('\n');
+    std::string_view line = rest.substr(0, end);
+    rest = end == std::string_view::npos ? std::string_view() : rest.substr(end + 1);
+    return line;
+  };
+  std::vector<std::string> names;
+  for (std::string_view header = nextLine(); !header.empty();) {
+    const std::size_t comma = header.find(',');
+    names.emplace_back(header.substr(0, comma));
+    header = comma == std::string_view::npos ? std::string_view() : header.substr(comma + 1);
+  }
+  const std::size_t nc = names.size();
+  std::vector<bool> is_text(nc);
+  for (std::size_t c = 0; c < nc; ++c) is_text[c] = names[c] == "mode" || names[c] == "flags";
+  std::vector<std::vector<double>> numbers(nc);
+  std::vector<std::vector<std::string>> words(nc);
+  long row = 1;
+  while (!rest.empty()) {
+    std::string_view line = nextLine();
+    ++row;
+    if (line.empty()) continue;
+    for (std::size_t c = 0; c < nc; ++c) {
+      const std::size_t comma = line.find(',');
+      if (comma == std::string_view::npos && c + 1 < nc)
+        throw Error(fmt::format("{}: line {}: expected {} columns", path, row, nc));
+      const std::string_view cell = line.substr(0, comma);
+      line = comma == std::string_view::npos ? std::string_view() : line.substr(comma + 1);
+      if (is_text[c]) {
+        words[c].emplace_back(cell);
+      } else if (cell.empty()) {
+        numbers[c].push_back(std::numeric_limits<double>::quiet_NaN());
+      } else {
+        double v = 0.0;
+        const auto r = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+        if (r.ec != std::errc() || r.ptr != cell.data() + cell.size())
+          throw Error(fmt::format("{}: line {}: column {}: not a number: {}", path, row, names[c],
+                                  std::string(cell)));
+        numbers[c].push_back(v);
+      }
+    }
+  }
+  py::dict d;
+  for (std::size_t c = 0; c < nc; ++c) {
+    if (is_text[c]) {
+      d[py::str(names[c])] = py::cast(words[c]);
+    } else {
+      py::array_t<double> a(static_cast<py::ssize_t>(numbers[c].size()));
+      std::copy(numbers[c].begin(), numbers[c].end(), a.mutable_data());
+      d[py::str(names[c])] = a;
+    }
+  }
+  return d;
+}
+
 }  // namespace
 
 void bindRun(py::module_& m) {
@@ -76,6 +146,8 @@ void bindRun(py::module_& m) {
         py::arg("force") = false,
         "Runs one scenario into out/<name>/ as `impnav run` does (trajectory.csv, summary.json, "
         "pictures when plots); returns {name, dir, status, error}. impnav.run() reads them back.");
+  m.def("read_trajectory_columns", &readTrajectory, py::arg("path"),
+        "trajectory.csv by column: float64 arrays (empty cells NaN); mode and flags as lists of str.");
   m.def("sweep_into", &sweepInto, py::arg("spec"), py::arg("out"), py::arg("threads") = py::none(),
         py::arg("seed") = py::none(), py::arg("keep_runs") = false,
         "Runs a sweep SPEC into out/ as `impnav sweep` does (runs.csv, aggregate.json); returns "

@@ -1,5 +1,6 @@
 # Shared fixtures of the Python module's tests (python/CMakeLists.txt registers them as the CTest
-# test `python`, which sets IMPNAV_CLI, IMPNAV_SOURCE_DIR, IMPNAV_TEST_TMP and PYTHONPATH).
+# test `python`, which sets IMPNAV_CLI, IMPNAV_SOURCE_DIR, IMPNAV_BUILD_DIR, IMPNAV_TEST_TMP and
+# PYTHONPATH).
 #
 # No test may pass silently: the session fails when fewer tests than MIN_TESTS were collected
 # (a file that stopped collecting) or when any test was skipped.
@@ -14,6 +15,7 @@ MIN_TESTS = 15
 
 SOURCE_DIR = Path(os.environ.get("IMPNAV_SOURCE_DIR", Path(__file__).resolve().parents[2]))
 CLI = os.environ.get("IMPNAV_CLI", str(SOURCE_DIR / "build" / "ci" / "impnav"))
+BUILD_DIR = Path(os.environ.get("IMPNAV_BUILD_DIR", SOURCE_DIR / "build" / "ci"))
 TMP_ROOT = Path(os.environ.get("IMPNAV_TEST_TMP", "/tmp/impnav-python-tests"))
 
 

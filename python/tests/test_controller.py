@@ -10,22 +10,18 @@ from conftest import cli_error, scenario
 def python_loop(path):
     ctl = impnav.Controller(path)
     plant = impnav.Plant(path)
-    n = ctl.dof
-    steps = round(ctl.duration / ctl.dt)
-    rows = {"q": [], "qd": [], "tau": [], "mode": []}
-    tau = np.zeros(n)
-    lo, hi = None, None
+    dt = ctl.dt
+    steps = round(ctl.duration / dt)
+    rows = {"q": [], "qd": [], "mode": []}
+    tau = np.zeros(ctl.dof)
     for k in range(steps + 1):
         q, qd = plant.q, plant.qd
-        ctl.step(q, qd, k * ctl.dt, ctl.dt, out=tau)
+        ctl.step(q, qd, k * dt, dt, tau)  # tau written in place
         rows["q"].append(q)
         rows["qd"].append(qd)
         rows["mode"].append(ctl.mode)
-        if k == steps:
-            rows["tau"].append(tau.copy())
-            break
-        plant.step(tau)
-        rows["tau"].append(tau.copy())
+        if k < steps:
+            plant.step(tau)
     return {k: np.array(v) for k, v in rows.items()}
 
 
@@ -40,7 +36,6 @@ def test_a_python_loop_reproduces_the_simulation(name):
     for i in range(n):
         np.testing.assert_allclose(got["q"][:, i], ref[f"q{i + 1}"], rtol=0, atol=1e-12)
         np.testing.assert_allclose(got["qd"][:, i], ref[f"qd{i + 1}"], rtol=0, atol=1e-12)
-    # the recorded tau is the applied one (clipped); the Python loop kept the commanded one
     assert list(got["mode"]) == list(ref["mode"])
     if "navigation" in name:
         assert "navigation" in got["mode"]  # the trap was detected and left

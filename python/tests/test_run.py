@@ -1,5 +1,6 @@
 # impnav.run and impnav.sweep against `impnav run` / `impnav sweep`: the same files, the same
 # numbers; bad input raises the CLI's message.
+import csv
 import json
 
 import numpy as np
@@ -25,15 +26,18 @@ def test_run_equals_the_cli(tmp):
     assert (r.dir / "trajectory.csv").read_bytes() == (cli_dir / "trajectory.csv").read_bytes()
     expected = json.loads((cli_dir / "summary.json").read_text())
     assert without_wall_time(r.summary) == without_wall_time(expected)
-    # .trajectory: every column of the CLI's trajectory.csv, as numbers (mode, flags as text)
-    columns = impnav.read_trajectory(cli_dir / "trajectory.csv")
-    assert list(r.trajectory) == list(columns)
-    lines = (cli_dir / "trajectory.csv").read_text().splitlines()
-    header = lines[0].split(",")
-    last = lines[-1].split(",")
-    assert len(r.trajectory["t"]) == len(lines) - 1
-    for name in ("t", "x", "q1", "tau3", "clearance"):
-        assert r.trajectory[name][-1] == float(last[header.index(name)])
+    # .trajectory: every column of the CLI's trajectory.csv (read here by the csv module), as
+    # numbers (empty cells NaN) or, for mode and flags, as text
+    with open(cli_dir / "trajectory.csv", newline="") as f:
+        rows = list(csv.reader(f))
+    assert list(r.trajectory) == rows[0]
+    for i, name in enumerate(rows[0]):
+        cells = [row[i] for row in rows[1:]]
+        if name in ("mode", "flags"):
+            assert list(r.trajectory[name]) == cells, name
+        else:
+            expected_col = np.array([float(c) if c else np.nan for c in cells])
+            np.testing.assert_array_equal(r.trajectory[name], expected_col, err_msg=name)
     assert r.trajectory["mode"][0] == "impedance"
     assert r.summary["reached"] is True
 
