@@ -23,23 +23,33 @@
 namespace impnav::python {
 namespace {
 
-std::string scenarioName(const AnyScenario& s) {
-  return std::visit([](const auto& sc) { return sc.name; }, s);
-}
-
 py::dict runScenarioInto(const py::object& source, const std::string& out, bool plots, bool force) {
   const AnyScenario scenario = scenarioFrom(source);
   RunOptions ro;
   ro.force = force;
   ro.plots = plots;
-  if (plots) ro.plot = [](const std::filesystem::path& dir, const std::filesystem::path&) { plotRun(dir); };
+  // As the CLI: pictures that cannot be drawn are a warning; the run's data are kept.
+  std::string plot_warning;
+  if (plots)
+    ro.plot = [&plot_warning](const std::filesystem::path& dir, const std::filesystem::path& final_dir) {
+      try {
+        plotRun(dir);
+      } catch (const Error& e) {
+        std::string why = e.what();
+        for (std::size_t at; (at = why.find(dir.string())) != std::string::npos;)
+          why.replace(at, dir.string().size(), final_dir.string());
+        plot_warning = fmt::format("no pictures for {}: {}", final_dir.string(), why);
+      }
+    };
   RunOutcome r;
   {
     py::gil_scoped_release release;
     r = runScenario(scenario, out, ro);
   }
+  if (!plot_warning.empty() && PyErr_WarnEx(PyExc_RuntimeWarning, plot_warning.c_str(), 1) != 0)
+    throw py::error_already_set();
   py::dict d;
-  d["name"] = r.name.empty() ? scenarioName(scenario) : r.name;
+  d["name"] = r.name;
   d["dir"] = r.dir.string();
   d["status"] = r.status;
   d["error"] = r.error;

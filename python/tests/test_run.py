@@ -128,3 +128,13 @@ def test_sweep_equals_the_cli(tmp):
         impnav.sweep(bad, tmp / "bad")
     assert str(e.value) == expected
     assert s2.threads == 1
+
+
+def test_run_with_plots_draws_the_pictures(tmp):
+    short = tmp / "short.yaml"  # 1 s of fig4_2_2 (planar2, a circle): gnuplot's time is the rows'
+    short.write_text(scenario("thesis/fig4_2_2.yaml").read_text().replace("duration: 20.0", "duration: 1.0"))
+    r = impnav.run(short, tmp / "out", plots=True)
+    files = {p.name for p in r.dir.iterdir()}
+    assert {"path.png", "time.png", "plot.gp", "trajectory.csv", "summary.json"} <= files
+    marker = (r.dir / ".impnav-run").read_text()
+    assert "path.png" in marker  # an impnav run folder: a later run may replace it
