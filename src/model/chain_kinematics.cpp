@@ -39,6 +39,16 @@ void chainJacobians(const Chain& chain, ChainData& d) {
   }
 }
 
+void chainPointJacobian(const Chain& chain, const ChainData& d, int body, const Vec3& point,
+                        ChainJacobian& Jp) {
+  Jp.setZero(3, chain.dof);
+  for (int i = 0; i <= body && i < chain.dof; ++i) {
+    const Vec3& s = d.axis[i];
+    if (chain.joints[i].type == ChainJointType::prismatic) Jp.col(i) = s;
+    else Jp.col(i) = s.cross(point - d.p[i]);
+  }
+}
+
 void chainJdotQd(const Chain& chain, ChainData& d, const ChainVec& qd) {
   detail::chainForwardPass(chain, d, qd, nullptr, Vec3::Zero());
   const int k = chain.dof - 1;

@@ -72,6 +72,49 @@ TEST(ChainKinematics, JacobiansMatchFiniteDifferences) {
   }
 }
 
+// chainPointJacobian: a point fixed in each body (random arms with prismatic joints among them),
+// against central differences of the point moved with its body; the base's points do not move.
+TEST(ChainKinematics, PointJacobianOfEveryBodyMatchesFiniteDifferences) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  for (int dof = 2; dof <= 7; ++dof) {
+    const RandomArm arm = randomArm(rng, dof);
+    const Chain c = loadUrdfString(urdfOf(arm), "random.urdf", optionsOf(arm));
+    ChainData d = makeChainData(c), e = makeChainData(c);
+    const Eigen::VectorXd q = randomQ(rng, arm);
+    chainKinematics(c, d, chainVec(q));
+    ChainJacobian Jp;
+    for (int body = -1; body < dof; ++body) {
+      const Vec3 local(u(rng), u(rng), u(rng));  // the point in the body frame
+      auto world = [&](const ChainData& k) {
+        return body < 0 ? local : Vec3(k.R[static_cast<std::size_t>(body)] * local +
+                                       k.p[static_cast<std::size_t>(body)]);
+      };
+      chainPointJacobian(c, d, body, world(d), Jp);
+      ASSERT_EQ(Jp.cols(), dof);
+      const double h = 1e-6;
+      for (int i = 0; i < dof; ++i) {
+        Eigen::VectorXd qp = q, qm = q;
+        qp[i] += h;
+        qm[i] -= h;
+        chainKinematics(c, e, chainVec(qp));
+        const Vec3 xp = world(e);
+        chainKinematics(c, e, chainVec(qm));
+        const Vec3 fd = (xp - world(e)) / (2 * h);
+        EXPECT_LT((fd - Jp.col(i)).cwiseAbs().maxCoeff(), 1e-7)
+            << "dof " << dof << " body " << body << " col " << i;
+        if (i > body) {
+          EXPECT_EQ(Jp.col(i).norm(), 0.0);
+        }
+      }
+    }
+    // the last body's point at the tool point is the tool Jacobian
+    chainJacobians(c, d);
+    chainPointJacobian(c, d, dof - 1, d.tool_p, Jp);
+    EXPECT_LT((Jp - d.J).cwiseAbs().maxCoeff(), 1e-12);
+  }
+}
+
 TEST(ChainKinematics, JdotQdMatchesFiniteDifferences) {
   std::mt19937 rng(11);
   for (int dof = 2; dof <= 7; ++dof) {

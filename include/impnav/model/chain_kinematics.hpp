@@ -20,4 +20,10 @@ void chainJacobians(const Chain& chain, ChainData& data);
 // [rad/s^2] at the q of the last chainKinematics and the given q̇ (n).
 void chainJdotQd(const Chain& chain, ChainData& data, const ChainVec& qd);
 
+// Position Jacobian Jp (3 x n) [m/rad] of a point fixed in body `body` (0 .. dof-1; -1 = the
+// base: all zero), the point given in the base frame at the q of the last chainKinematics:
+// ṗ = Jp q̇. The columns of the joints after `body` are zero. Allocates nothing.
+void chainPointJacobian(const Chain& chain, const ChainData& data, int body, const Vec3& point,
+                        ChainJacobian& Jp);
+
 }  // namespace impnav

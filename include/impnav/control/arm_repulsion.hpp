@@ -1,0 +1,140 @@
+// Whole-arm repulsion: every collision shape of a chain arm is repelled from every obstacle
+// (static or moving at a constant velocity) and from the arm's own non-adjacent links, by the
+// thesis' law for the tool point (repulsion.hpp, thesis 4.2.2–3 and 4.3.1–2).
+//
+// For one pair — a link shape A and an obstacle B, or two link shapes A, B — with signed distance
+// r (geometry/distance.hpp: witness points p_a, p_b, unit normal n from A toward B):
+//   the distance as a function of the joints: ṙ = gᵀ q̇ + n · v_B,
+//     g = −Jaᵀ n (+ Jbᵀ n for a link B),    Ja, Jb = position Jacobians of p_a, p_b (3 x n)
+//   the force, per unit mass, pushing the distance up, for r < R:
+//     f = Ko (max(r, 0) − R)² + Bo max(0, −ṙ)                                  [m/s^2]
+//   (the field of the thesis along the separating direction, and the damper on the approach
+//   speed relative to the obstacle only: moving away is never braked), and 0 for r >= R;
+//   the torque, in the decoupled form the thesis uses for the tool (τ = Jᵀ Mx F) restricted to
+//   the one direction the force acts along:
+//     τ += g m f,     m = 1 / (gᵀ M⁻¹ g + λ²)                                   [N m]
+//   m is the mass the pair's distance coordinate has (its operational-space inertia [kg]), so
+//   that alone this torque makes r̈ = f exactly, like Ẍ = Fo at the tool. λ² is the damping of
+//   chain_impedance.hpp: λ² = λmax² (1 − (a/ε)²) when a = gᵀ M⁻¹ g < ε (a point the joints can
+//   barely move along n), else 0. Inside (r < 0) the field saturates at Ko R², still separating.
+//   The field is the gradient of the potential U(q) = Ko (R − r(q))³ / 3: τ_field = −m ∇U.
+// The thesis' tool-point case is one pair with A = the tool point; the thesis arms keep
+// repulsion.hpp (their results are the regression suite).
+//
+// Self-collision: every pair of shapes on bodies that are neither the same nor adjacent (joined
+// by one joint; the base is body −1) and that does not already touch at the reference postures
+// (the zero posture, and the home posture if given) — pairs that always touch would only fight.
+//
+// Cost: a broad phase of bounding spheres (geometry/broad_phase.hpp) skips every pair certainly
+// farther than R with one squared distance; the exact distance is computed for the rest.
+// Everything is sized once (makeArmRepulsionModel / makeArmRepulsionData): the step allocates
+// nothing and does no I/O.
+#pragma once
+
+#include <cstddef>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "impnav/control/params.hpp"
+#include "impnav/geometry/broad_phase.hpp"
+#include "impnav/geometry/shapes.hpp"
+#include "impnav/model/chain.hpp"
+
+namespace impnav {
+
+struct ArmRepulsionParams {
+  RepulsionParams obstacles;          // Ko [1/(m s^2)], R [m], Bo [1/s] against obstacles
+  RepulsionParams self;               // the same law between the arm's own links
+  double singular_threshold = 1e-3;   // ε on a = gᵀ M⁻¹ g [1/kg]
+  double max_damping2 = 1e-3;         // λmax² [1/kg]
+};
+
+// Two of the arm's shapes (indices into Chain::shapes).
+struct ShapePair {
+  int a = -1;
+  int b = -1;
+};
+
+// Why a pair of shapes takes no part in self-collision.
+enum class SelfPairExclusion { none, same_body, adjacent_bodies, touching_at_reference };
+const char* toString(SelfPairExclusion why);
+
+// The constant part, built once for a chain and the largest number of obstacles.
+struct ArmRepulsionModel {
+  std::vector<geometry::LinkShape> shapes;  // every Chain::shapes entry, in its body frame
+  std::vector<int> body;                    // its body (−1 = base)
+  std::vector<geometry::Bound> bounds;      // its bounding sphere, body frame
+  std::vector<ShapePair> self_pairs;        // the pairs that repel each other
+  std::size_t max_obstacles = 0;
+};
+
+// `reference` postures (n each; the zero posture is always one): the self pairs that touch
+// (distance <= 0) at any of them are excluded.
+ArmRepulsionModel makeArmRepulsionModel(const Chain& chain, std::size_t max_obstacles,
+                                        std::span<const ChainVec> reference = {});
+
+// Why the pair (a, b) is excluded (or none), at the reference postures.
+SelfPairExclusion selfPairExclusion(const Chain& chain, int a, int b,
+                                    std::span<const ChainVec> reference = {});
+
+// One pair within range in the last step.
+struct ArmContact {
+  int shape = -1;          // the link shape A
+  int other = -1;          // the obstacle index, or the link shape B (self)
+  bool self = false;
+  double distance = 0.0;   // r [m]
+  double force = 0.0;      // f [m/s^2]
+  double mass = 0.0;       // m [kg]
+  Vec3 point = Vec3::Zero();   // p_a, base frame [m]
+  Vec3 normal = Vec3::UnitX(); // n, A toward B
+};
+
+struct ArmRepulsionData {
+  std::vector<geometry::Shape> posed;          // link shapes in the base frame
+  std::vector<geometry::Bound> link_bounds;    // their bounds, base frame
+  std::vector<geometry::Shape> obstacles;      // obstacle shapes at time t
+  std::vector<geometry::Bound> obstacle_bounds;
+  std::vector<geometry::CandidatePair> candidates;
+  std::vector<ArmContact> contacts;            // the first `contact_count` are valid
+  std::size_t contact_count = 0;
+  ChainJacobian Ja, Jb;                        // scratch (3 x n)
+  ChainVec g, Minv_g;                          // scratch (n)
+  ChainVec tau;                                // the repulsion torque [N m] (n)
+  // Clearances of the last step (only for a law that is enabled; else +infinity). Exact when a
+  // pair was within R; else (exact = false) R itself, a lower bound (every pair is farther).
+  // armClearance computes every pair exactly.
+  double clearance = std::numeric_limits<double>::infinity();   // link–obstacle [m]
+  int closest_shape = -1;                                       // Chain::shapes index
+  int closest_obstacle = -1;
+  bool clearance_exact = false;
+  double self_clearance = std::numeric_limits<double>::infinity();  // over self_pairs [m]
+  ShapePair closest_self_pair;
+  bool self_clearance_exact = false;
+};
+
+ArmRepulsionData makeArmRepulsionData(const Chain& chain, const ArmRepulsionModel& model);
+
+// The repulsion torque data.tau for the joint rates q̇ and the obstacles at time t [s], given the
+// controller's kinematics state `kin`: frames (chainKinematics) at q and the Cholesky factor of
+// M (kin.llt), as chainImpedanceTorque leaves ChainImpedanceData::model. Add it to the impedance
+// torque. Allocates nothing; at most model.max_obstacles obstacles (more: impnav::Error).
+void armRepulsionTorque(const Chain& chain, const ArmRepulsionModel& model,
+                        const ArmRepulsionParams& params, ArmRepulsionData& data,
+                        const ChainData& kin, const ChainVec& qd,
+                        std::span<const geometry::MovingShape> obstacles, double t);
+
+// Every link–obstacle and self pair exactly, at the posture of the last armRepulsionTorque (or
+// poseArm): sets clearance, closest_shape/obstacle, self_clearance, closest_self_pair, exact.
+void armClearance(const ArmRepulsionModel& model, ArmRepulsionData& data,
+                  std::span<const geometry::MovingShape> obstacles, double t);
+
+// Poses the shapes and bounds from `kin` (the first part of armRepulsionTorque).
+void poseArm(const Chain& chain, const ArmRepulsionModel& model, ArmRepulsionData& data,
+             const ChainData& kin);
+
+// The link (Chain::shapes[i].link) of the closest shape of the last step ("" if none).
+const std::string& closestLink(const Chain& chain, const ArmRepulsionData& data);
+
+}  // namespace impnav

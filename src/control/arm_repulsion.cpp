@@ -1,0 +1,258 @@
+#include "impnav/control/arm_repulsion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include "impnav/core/error.hpp"
+#include "impnav/geometry/distance.hpp"
+#include "impnav/model/chain_kinematics.hpp"
+#include "impnav/model/chain_shapes.hpp"
+
+namespace impnav {
+
+const char* toString(SelfPairExclusion why) {
+  switch (why) {
+    case SelfPairExclusion::none: return "none";
+    case SelfPairExclusion::same_body: return "same body";
+    case SelfPairExclusion::adjacent_bodies: return "adjacent bodies";
+    case SelfPairExclusion::touching_at_reference: return "touching at a reference posture";
+  }
+  return "?";
+}
+
+namespace {
+
+// The zero posture and the caller's, each of the chain's size.
+std::vector<ChainVec> referencePostures(const Chain& chain, std::span<const ChainVec> reference) {
+  std::vector<ChainVec> out{ChainVec::Zero(chain.dof)};
+  for (const ChainVec& q : reference)
+    if (q.size() == chain.dof) out.push_back(q);
+  return out;
+}
+
+SelfPairExclusion exclusion(const Chain& chain, int a, int b, const std::vector<ChainVec>& postures,
+                            ChainData& kin) {
+  const int ba = chain.shapes[static_cast<std::size_t>(a)].body;
+  const int bb = chain.shapes[static_cast<std::size_t>(b)].body;
+  if (ba == bb) return SelfPairExclusion::same_body;
+  if (std::abs(ba - bb) == 1) return SelfPairExclusion::adjacent_bodies;
+  const geometry::LinkShape la = linkShapeOf(chain.shapes[static_cast<std::size_t>(a)]);
+  const geometry::LinkShape lb = linkShapeOf(chain.shapes[static_cast<std::size_t>(b)]);
+  for (const ChainVec& q : postures) {
+    chainKinematics(chain, kin, q);
+    const double r = geometry::signedDistance(geometry::posed(la, bodyPose(kin, ba)),
+                                              geometry::posed(lb, bodyPose(kin, bb)))
+                         .distance;
+    if (r <= 0.0) return SelfPairExclusion::touching_at_reference;
+  }
+  return SelfPairExclusion::none;
+}
+
+// m = 1 / (a + λ²), a = gᵀ M⁻¹ g, with the variable damping of chain_impedance.hpp.
+double pairMass(const ArmRepulsionParams& p, double a) {
+  a = std::max(a, 0.0);
+  double lambda2 = 0.0;
+  if (a < p.singular_threshold) {
+    const double s = a / p.singular_threshold;
+    lambda2 = p.max_damping2 * (1.0 - s * s);
+  }
+  const double den = a + lambda2;
+  return den > 0.0 ? 1.0 / den : 0.0;
+}
+
+double fieldForce(const RepulsionParams& p, double r, double rdot) {
+  const double gap = std::max(r, 0.0) - p.range;
+  return p.gain * gap * gap + p.damping * std::max(0.0, -rdot);
+}
+
+}  // namespace
+
+SelfPairExclusion selfPairExclusion(const Chain& chain, int a, int b,
+                                    std::span<const ChainVec> reference) {
+  ChainData kin = makeChainData(chain);
+  return exclusion(chain, a, b, referencePostures(chain, reference), kin);
+}
+
+ArmRepulsionModel makeArmRepulsionModel(const Chain& chain, std::size_t max_obstacles,
+                                        std::span<const ChainVec> reference) {
+  ArmRepulsionModel m;
+  m.max_obstacles = max_obstacles;
+  for (const ChainShape& s : chain.shapes) {
+    m.shapes.push_back(linkShapeOf(s));
+    m.body.push_back(s.body);
+    m.bounds.push_back(geometry::boundOf(m.shapes.back()));
+  }
+  const std::vector<ChainVec> postures = referencePostures(chain, reference);
+  ChainData kin = makeChainData(chain);
+  const int n = static_cast<int>(chain.shapes.size());
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b)
+      if (exclusion(chain, a, b, postures, kin) == SelfPairExclusion::none)
+        m.self_pairs.push_back({a, b});
+  return m;
+}
+
+ArmRepulsionData makeArmRepulsionData(const Chain& chain, const ArmRepulsionModel& model) {
+  ArmRepulsionData d;
+  const std::size_t ns = model.shapes.size(), no = model.max_obstacles;
+  d.posed.assign(ns, geometry::Shape{});
+  d.link_bounds.assign(ns, geometry::Bound{});
+  d.obstacles.assign(no, geometry::Shape{});
+  d.obstacle_bounds.assign(no, geometry::Bound{});
+  d.candidates.assign(std::max<std::size_t>(ns * no, 1), geometry::CandidatePair{});
+  d.contacts.assign(std::max<std::size_t>(ns * no + model.self_pairs.size(), 1), ArmContact{});
+  const int n = chain.dof;
+  d.Ja = ChainJacobian::Zero(3, n);
+  d.Jb = ChainJacobian::Zero(3, n);
+  d.g = ChainVec::Zero(n);
+  d.Minv_g = ChainVec::Zero(n);
+  d.tau = ChainVec::Zero(n);
+  return d;
+}
+
+void poseArm(const Chain& chain, const ArmRepulsionModel& model, ArmRepulsionData& d,
+             const ChainData& kin) {
+  poseChainShapes(chain, kin, model.shapes, d.posed);
+  for (std::size_t i = 0; i < model.shapes.size(); ++i)
+    d.link_bounds[i] = geometry::moved(model.bounds[i], bodyPose(kin, model.body[i]));
+}
+
+namespace {
+
+void poseObstacles(const ArmRepulsionModel& model, ArmRepulsionData& d,
+                   std::span<const geometry::MovingShape> obstacles, double t) {
+  if (obstacles.size() > model.max_obstacles)
+    throw Error("arm repulsion: more obstacles than the workspace was sized for");
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    d.obstacles[k] = geometry::shapeAt(obstacles[k], t);
+    d.obstacle_bounds[k] = geometry::boundOf(d.obstacles[k]);
+  }
+}
+
+}  // namespace
+
+void armRepulsionTorque(const Chain& chain, const ArmRepulsionModel& model,
+                        const ArmRepulsionParams& p, ArmRepulsionData& d, const ChainData& kin,
+                        const ChainVec& qd, std::span<const geometry::MovingShape> obstacles,
+                        double t) {
+  poseArm(chain, model, d, kin);
+  poseObstacles(model, d, obstacles, t);
+  d.tau.setZero();
+  d.contact_count = 0;
+  d.clearance = std::numeric_limits<double>::infinity();
+  d.closest_shape = d.closest_obstacle = -1;
+  d.clearance_exact = false;
+  d.self_clearance = std::numeric_limits<double>::infinity();
+  d.closest_self_pair = {};
+  d.self_clearance_exact = false;
+
+  // The torque of one pair with gradient d.g, distance r, distance rate rdot.
+  auto apply = [&](const RepulsionParams& law, double r, double rdot) {
+    d.Minv_g = d.g;
+    kin.llt.solveInPlace(d.Minv_g);
+    const double mass = pairMass(p, d.g.dot(d.Minv_g));
+    const double f = fieldForce(law, r, rdot);
+    d.tau.noalias() += (mass * f) * d.g;
+    return std::pair<double, double>{f, mass};
+  };
+
+  // Link–obstacle pairs: the broad phase, then the exact distance of every candidate.
+  const std::size_t no = obstacles.size();
+  if (no > 0 && p.obstacles.enabled) {
+    const double range = p.obstacles.range;
+    const std::size_t count = geometry::candidatePairs(
+        d.link_bounds, std::span<const geometry::Bound>(d.obstacle_bounds.data(), no), range,
+        d.candidates);
+    const std::size_t nc = std::min(count, d.candidates.size());
+    for (std::size_t c = 0; c < nc; ++c) {
+      const int i = d.candidates[c].link, k = d.candidates[c].obstacle;
+      const auto res = geometry::signedDistance(d.posed[static_cast<std::size_t>(i)],
+                                                d.obstacles[static_cast<std::size_t>(k)]);
+      if (res.distance < d.clearance) {
+        d.clearance = res.distance;
+        d.closest_shape = i;
+        d.closest_obstacle = k;
+      }
+      const int body = model.body[static_cast<std::size_t>(i)];
+      if (!(res.distance < range) || body < 0) continue;
+      chainPointJacobian(chain, kin, body, res.point_a, d.Ja);
+      d.g.noalias() = -(d.Ja.transpose() * res.normal);
+      const double rdot =
+          d.g.dot(qd) + res.normal.dot(obstacles[static_cast<std::size_t>(k)].velocity);
+      const auto [f, mass] = apply(p.obstacles, res.distance, rdot);
+      d.contacts[d.contact_count++] = {i, k, false, res.distance, f, mass, res.point_a, res.normal};
+    }
+    // Every skipped pair is farther than R: a candidate's distance <= R is the true minimum;
+    // otherwise R is a lower bound.
+    d.clearance_exact = d.clearance <= range;
+    if (!d.clearance_exact) {
+      d.clearance = range;
+      d.closest_shape = d.closest_obstacle = -1;
+    }
+  }
+
+  // Self pairs: the same, over the precomputed list.
+  if (p.self.enabled && !model.self_pairs.empty()) {
+    const double range = p.self.range;
+    for (const ShapePair& sp : model.self_pairs) {
+      const auto ia = static_cast<std::size_t>(sp.a), ib = static_cast<std::size_t>(sp.b);
+      if (!geometry::mayBeWithin(d.link_bounds[ia], d.link_bounds[ib], range)) continue;
+      const auto res = geometry::signedDistance(d.posed[ia], d.posed[ib]);
+      if (res.distance < d.self_clearance) {
+        d.self_clearance = res.distance;
+        d.closest_self_pair = sp;
+      }
+      if (!(res.distance < range)) continue;
+      chainPointJacobian(chain, kin, model.body[ia], res.point_a, d.Ja);
+      chainPointJacobian(chain, kin, model.body[ib], res.point_b, d.Jb);
+      d.g.noalias() = (d.Jb - d.Ja).transpose() * res.normal;
+      const auto [f, mass] = apply(p.self, res.distance, d.g.dot(qd));
+      d.contacts[d.contact_count++] = {sp.a, sp.b, true, res.distance, f, mass, res.point_a,
+                                       res.normal};
+    }
+    d.self_clearance_exact = d.self_clearance <= range;
+    if (!d.self_clearance_exact) {
+      d.self_clearance = range;
+      d.closest_self_pair = {};
+    }
+  }
+}
+
+void armClearance(const ArmRepulsionModel& model, ArmRepulsionData& d,
+                  std::span<const geometry::MovingShape> obstacles, double t) {
+  poseObstacles(model, d, obstacles, t);
+  d.clearance = std::numeric_limits<double>::infinity();
+  d.closest_shape = d.closest_obstacle = -1;
+  for (std::size_t i = 0; i < d.posed.size(); ++i)
+    for (std::size_t k = 0; k < obstacles.size(); ++k) {
+      const double r = geometry::signedDistance(d.posed[i], d.obstacles[k]).distance;
+      if (r < d.clearance) {
+        d.clearance = r;
+        d.closest_shape = static_cast<int>(i);
+        d.closest_obstacle = static_cast<int>(k);
+      }
+    }
+  d.clearance_exact = true;
+  d.self_clearance = std::numeric_limits<double>::infinity();
+  d.closest_self_pair = {};
+  for (const ShapePair& sp : model.self_pairs) {
+    const double r = geometry::signedDistance(d.posed[static_cast<std::size_t>(sp.a)],
+                                              d.posed[static_cast<std::size_t>(sp.b)])
+                         .distance;
+    if (r < d.self_clearance) {
+      d.self_clearance = r;
+      d.closest_self_pair = sp;
+    }
+  }
+  d.self_clearance_exact = true;
+}
+
+const std::string& closestLink(const Chain& chain, const ArmRepulsionData& d) {
+  static const std::string none;
+  if (d.closest_shape < 0 || static_cast<std::size_t>(d.closest_shape) >= chain.shapes.size())
+    return none;
+  return chain.shapes[static_cast<std::size_t>(d.closest_shape)].link;
+}
+
+}  // namespace impnav

@@ -1,0 +1,356 @@
+// armRepulsionTorque (src/control/arm_repulsion.cpp) on the bundled Panda: zero outside the
+// range, the field is −m ∇U of the potential U = Ko (R − r)³ / 3 (finite differences of the
+// signed distance of the posed shapes), alone it accelerates the pair's distance by exactly f
+// (the decoupled form), the damper acts on the approach speed relative to a moving obstacle only,
+// self-collision pairs (which are excluded, and why), the clearances, and no allocation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "impnav/control/arm_repulsion.hpp"
+#include "impnav/control/chain_impedance.hpp"
+#include "impnav/geometry/distance.hpp"
+#include "impnav/model/chain_crba.hpp"
+#include "impnav/model/chain_kinematics.hpp"
+#include "impnav/model/chain_loader.hpp"
+#include "impnav/model/chain_shapes.hpp"
+#include "support/alloc_counter.hpp"
+
+namespace impnav {
+namespace {
+
+using geometry::MovingShape;
+
+ChainVec pandaReady() {
+  ChainVec q(7);
+  q << 0.1, -0.785, 0.2, -2.356, 0.3, 1.571, 0.785;
+  return q;
+}
+
+// Kinematics and the factored mass matrix at q, as chainImpedanceTorque leaves them.
+void kinematicsAt(const Chain& arm, ChainData& kin, const ChainVec& q) {
+  chainKinematics(arm, kin, q);
+  chainMassMatrix(arm, kin);
+  kin.llt.compute(kin.M);
+}
+
+// The Panda with one collision shape only (the forearm capsule of link5, or the one named).
+Chain pandaWithOneShape(const char* link, int which = 0) {
+  Chain arm = loadBundledArm("panda");
+  std::vector<ChainShape> keep;
+  for (const ChainShape& s : arm.shapes)
+    if (s.link == link) keep.push_back(s);
+  arm.shapes = {keep.at(static_cast<std::size_t>(which))};
+  return arm;
+}
+
+// Signed distance of shape i of `arm` posed at q to an obstacle.
+double distanceAt(const Chain& arm, const ChainVec& q, int i, const geometry::Shape& obstacle) {
+  ChainData kin = makeChainData(arm);
+  chainKinematics(arm, kin, q);
+  const ChainShape& s = arm.shapes[static_cast<std::size_t>(i)];
+  return geometry::signedDistance(geometry::posed(linkShapeOf(s), bodyPose(kin, s.body)), obstacle)
+      .distance;
+}
+
+// A sphere of radius rad at distance `gap` from the posed shape i, outward along dir.
+MovingShape sphereNear(const Chain& arm, const ChainVec& q, int i, const Vec3& dir, double gap,
+                       double rad = 0.04) {
+  ChainData kin = makeChainData(arm);
+  chainKinematics(arm, kin, q);
+  const ChainShape& s = arm.shapes[static_cast<std::size_t>(i)];
+  const geometry::Shape posed = geometry::posed(linkShapeOf(s), bodyPose(kin, s.body));
+  // march from the shape's centre along dir until the sphere is at `gap`
+  const Vec3 c = bodyPose(kin, s.body).apply(s.origin);
+  double lo = 0.0, hi = 2.0;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    const double r =
+        geometry::signedDistance(posed, geometry::Sphere{c + mid * dir, rad}).distance;
+    (r < gap ? lo : hi) = mid;
+  }
+  return {geometry::Sphere{c + hi * dir, rad}, Vec3::Zero()};
+}
+
+ArmRepulsionParams obstaclesOnly(double gain, double range, double damping) {
+  ArmRepulsionParams p;
+  p.obstacles = {true, gain, range, damping};
+  p.self.enabled = false;
+  return p;
+}
+
+TEST(ArmRepulsion, ZeroOutsideTheRangeAndAtItsEdge) {
+  const Chain arm = loadBundledArm("panda");
+  const ChainVec q = pandaReady();
+  // below the hand (it points down at this posture: every other shape is farther)
+  const int hand = static_cast<int>(arm.shapes.size()) - 1;
+  std::vector<MovingShape> obs{sphereNear(arm, q, hand, -Vec3::UnitZ(), 0.06)};
+  ArmRepulsionModel model = makeArmRepulsionModel(arm, 4);
+  ArmRepulsionData d = makeArmRepulsionData(arm, model);
+  ChainData kin = makeChainData(arm);
+  kinematicsAt(arm, kin, q);
+  const ArmRepulsionParams p = obstaclesOnly(5000.0, 0.05, 20.0);
+  // every shape farther than R: nothing, whatever the joint rates
+  const double r_all = [&] {
+    armRepulsionTorque(arm, model, p, d, kin, ChainVec::Constant(7, 0.3), obs, 0.0);
+    armClearance(model, d, obs, 0.0);
+    return d.clearance;
+  }();
+  ASSERT_GT(r_all, 0.05);
+  armRepulsionTorque(arm, model, p, d, kin, ChainVec::Constant(7, 0.3), obs, 0.0);
+  EXPECT_EQ(d.contact_count, 0u);
+  EXPECT_EQ(d.tau.norm(), 0.0);
+  EXPECT_FALSE(d.clearance_exact);
+  EXPECT_EQ(d.clearance, 0.05);  // the lower bound R
+  // closer than R: a torque
+  obs[0] = sphereNear(arm, q, hand, -Vec3::UnitZ(), 0.03);
+  armRepulsionTorque(arm, model, p, d, kin, ChainVec::Zero(7), obs, 0.0);
+  EXPECT_GT(d.contact_count, 0u);
+  EXPECT_GT(d.tau.norm(), 0.0);
+  EXPECT_TRUE(d.clearance_exact);
+  EXPECT_NEAR(d.clearance, 0.03, 1e-6);
+  EXPECT_EQ(d.closest_shape, hand);
+  EXPECT_EQ(closestLink(arm, d), "panda_hand");
+  ArmRepulsionData all = d;  // every pair exactly: the same answer
+  armClearance(model, all, obs, 0.0);
+  EXPECT_EQ(all.clearance, d.clearance);
+  EXPECT_EQ(all.closest_shape, d.closest_shape);
+  // the force at the edge of the range is zero with zero slope: f(R − h) = Ko h²
+  obs[0] = sphereNear(arm, q, hand, -Vec3::UnitZ(), 0.05 - 1e-4);
+  armRepulsionTorque(arm, model, p, d, kin, ChainVec::Zero(7), obs, 0.0);
+  ASSERT_EQ(d.contact_count, 1u);
+  EXPECT_NEAR(d.contacts[0].force, 5000.0 * 1e-8, 1e-9);
+}
+
+TEST(ArmRepulsion, FieldIsMinusMassTimesTheGradientOfThePotential) {
+  // One shape, so that one pair acts; several postures and directions.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double Ko = 3000.0, R = 0.08;
+  for (const char* link : {"panda_link3", "panda_link5", "panda_hand"}) {
+    const Chain arm = pandaWithOneShape(link);
+    ArmRepulsionModel model = makeArmRepulsionModel(arm, 1);
+    ArmRepulsionData d = makeArmRepulsionData(arm, model);
+    ChainData kin = makeChainData(arm);
+    for (int s = 0; s < 4; ++s) {
+      ChainVec q = pandaReady();
+      for (int i = 0; i < 7; ++i) q[i] += 0.3 * u(rng);
+      const Vec3 dir = Vec3(u(rng), u(rng), u(rng)).normalized();
+      const std::vector<MovingShape> obs{sphereNear(arm, q, 0, dir, 0.01 + 0.05 * (u(rng) + 1) / 2)};
+      kinematicsAt(arm, kin, q);
+      armRepulsionTorque(arm, model, obstaclesOnly(Ko, R, 0.0), d, kin, ChainVec::Zero(7), obs, 0.0);
+      ASSERT_EQ(d.contact_count, 1u) << link;
+      const double m = d.contacts[0].mass;
+      const double r0 = d.contacts[0].distance;
+      EXPECT_NEAR(r0, distanceAt(arm, q, 0, obs[0].shape), 1e-12);
+      EXPECT_NEAR(d.contacts[0].force, Ko * (R - r0) * (R - r0), 1e-9);
+      // −∇U by central differences, U = Ko (R − r)³ / 3
+      const double h = 1e-6;
+      for (int j = 0; j < 7; ++j) {
+        ChainVec qp = q, qm = q;
+        qp[j] += h;
+        qm[j] -= h;
+        const double up = std::pow(R - distanceAt(arm, qp, 0, obs[0].shape), 3) * Ko / 3.0;
+        const double um = std::pow(R - distanceAt(arm, qm, 0, obs[0].shape), 3) * Ko / 3.0;
+        const double grad = (up - um) / (2 * h);
+        EXPECT_NEAR(d.tau[j] / m, -grad, 1e-5 * (1.0 + std::abs(grad))) << link << " joint " << j;
+      }
+      // sign and decoupling: the torque alone accelerates the distance by f (r̈ = gᵀ M⁻¹ τ)
+      ChainVec delta = d.tau;
+      kin.llt.solveInPlace(delta);
+      const double hh = 1e-6;
+      const double rdd = (distanceAt(arm, q + hh * delta, 0, obs[0].shape) -
+                          distanceAt(arm, q - hh * delta, 0, obs[0].shape)) / (2 * hh);
+      EXPECT_GT(rdd, 0.0);
+      EXPECT_NEAR(rdd, d.contacts[0].force, 1e-4 * d.contacts[0].force) << link;
+    }
+  }
+}
+
+TEST(ArmRepulsion, DampingActsOnTheApproachSpeedRelativeToAMovingObstacle) {
+  const Chain arm = pandaWithOneShape("panda_link5");
+  const ChainVec q = pandaReady();
+  ArmRepulsionModel model = makeArmRepulsionModel(arm, 1);
+  ArmRepulsionData d = makeArmRepulsionData(arm, model);
+  ChainData kin = makeChainData(arm);
+  kinematicsAt(arm, kin, q);
+  const double Ko = 2000.0, R = 0.06, Bo = 15.0;
+  std::vector<MovingShape> obs{sphereNear(arm, q, 0, Vec3(0.3, 1.0, 0.2).normalized(), 0.03)};
+  const ArmRepulsionParams p = obstaclesOnly(Ko, R, Bo);
+  armRepulsionTorque(arm, model, p, d, kin, ChainVec::Zero(7), obs, 0.0);
+  ASSERT_EQ(d.contact_count, 1u);
+  const ChainVec tau_static = d.tau;
+  const Vec3 n = d.contacts[0].normal;  // link toward obstacle
+  const double m = d.contacts[0].mass;
+  const double field = Ko * (R - 0.03) * (R - 0.03);
+  EXPECT_NEAR(d.contacts[0].force, field, 1e-6);
+  // The obstacle approaches at 0.2 m/s along −n: damping Bo · 0.2 on top. It is evaluated at
+  // t = 0.1 s: the sphere is then where it was, so place it 0.02 m back.
+  obs[0].velocity = -0.2 * n;
+  obs[0].shape = geometry::translated(obs[0].shape, 0.02 * n);
+  armRepulsionTorque(arm, model, p, d, kin, ChainVec::Zero(7), obs, 0.1);
+  ASSERT_EQ(d.contact_count, 1u);
+  EXPECT_NEAR(d.contacts[0].distance, 0.03, 1e-9);
+  EXPECT_NEAR(d.contacts[0].force, field + Bo * 0.2, 1e-6);
+  EXPECT_LT((d.tau - tau_static * (field + Bo * 0.2) / field).norm(), 1e-9 * d.tau.norm());
+  // moving away: no damping (the arm is never braked when leaving)
+  obs[0].velocity = 0.2 * n;
+  obs[0].shape = geometry::translated(obs[0].shape, -0.04 * n);
+  armRepulsionTorque(arm, model, p, d, kin, ChainVec::Zero(7), obs, 0.1);
+  EXPECT_NEAR(d.contacts[0].force, field, 1e-6);
+  // the link itself moving toward a static obstacle: the approach speed is −gᵀ q̇
+  obs[0] = sphereNear(arm, q, 0, Vec3(0.3, 1.0, 0.2).normalized(), 0.03);
+  armRepulsionTorque(arm, model, p, d, kin, ChainVec::Zero(7), obs, 0.0);
+  const ChainVec g = d.tau / (m * field);
+  const ChainVec qd = -0.5 * g / g.squaredNorm() * 0.1;  // ṙ = gᵀ q̇ = −0.05 m/s
+  armRepulsionTorque(arm, model, p, d, kin, qd, obs, 0.0);
+  EXPECT_NEAR(d.contacts[0].force, field + Bo * 0.05, 1e-6);
+  armRepulsionTorque(arm, model, p, d, kin, ChainVec(-qd), obs, 0.0);
+  EXPECT_NEAR(d.contacts[0].force, field, 1e-6);
+}
+
+TEST(ArmRepulsion, InsideAnObstacleTheFieldSaturatesAndStillSeparates) {
+  const Chain arm = pandaWithOneShape("panda_link5");
+  const ChainVec q = pandaReady();
+  ArmRepulsionModel model = makeArmRepulsionModel(arm, 1);
+  ArmRepulsionData d = makeArmRepulsionData(arm, model);
+  ChainData kin = makeChainData(arm);
+  kinematicsAt(arm, kin, q);
+  const std::vector<MovingShape> obs{sphereNear(arm, q, 0, Vec3::UnitY(), -0.01)};
+  armRepulsionTorque(arm, model, obstaclesOnly(1000.0, 0.05, 0.0), d, kin, ChainVec::Zero(7), obs,
+                     0.0);
+  ASSERT_EQ(d.contact_count, 1u);
+  EXPECT_NEAR(d.contacts[0].distance, -0.01, 1e-9);
+  EXPECT_NEAR(d.contacts[0].force, 1000.0 * 0.05 * 0.05, 1e-9);
+  ChainVec delta = d.tau;
+  kin.llt.solveInPlace(delta);
+  const double h = 1e-6;
+  EXPECT_GT(distanceAt(arm, q + h * delta, 0, obs[0].shape),
+            distanceAt(arm, q - h * delta, 0, obs[0].shape));
+}
+
+TEST(ArmRepulsion, PandaSelfPairsExcludeSameAdjacentAndTouchingBodies) {
+  const Chain arm = loadBundledArm("panda");
+  const ArmRepulsionModel model = makeArmRepulsionModel(arm, 0);
+  const int n = static_cast<int>(arm.shapes.size());
+  ASSERT_EQ(n, 12);
+  std::size_t kept = 0, touching = 0;
+  ChainData kin = makeChainData(arm);
+  chainKinematics(arm, kin, ChainVec::Zero(7));
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b) {
+      const SelfPairExclusion why = selfPairExclusion(arm, a, b);
+      const int ba = arm.shapes[static_cast<std::size_t>(a)].body;
+      const int bb = arm.shapes[static_cast<std::size_t>(b)].body;
+      const double r = geometry::signedDistance(
+                           geometry::posed(model.shapes[static_cast<std::size_t>(a)], bodyPose(kin, ba)),
+                           geometry::posed(model.shapes[static_cast<std::size_t>(b)], bodyPose(kin, bb)))
+                           .distance;
+      const bool listed = std::any_of(model.self_pairs.begin(), model.self_pairs.end(),
+                                      [&](const ShapePair& p) { return p.a == a && p.b == b; });
+      EXPECT_EQ(listed, why == SelfPairExclusion::none);
+      if (ba == bb) EXPECT_EQ(why, SelfPairExclusion::same_body);
+      else if (std::abs(ba - bb) == 1) EXPECT_EQ(why, SelfPairExclusion::adjacent_bodies);
+      else EXPECT_EQ(why == SelfPairExclusion::touching_at_reference, r <= 0.0);
+      kept += listed;
+      touching += why == SelfPairExclusion::touching_at_reference;
+      std::printf("self pair %-13s %-13s (bodies %d %d): %-32s r(q=0) = %.4f\n",
+                  arm.shapes[static_cast<std::size_t>(a)].link.c_str(),
+                  arm.shapes[static_cast<std::size_t>(b)].link.c_str(), ba, bb, toString(why), r);
+    }
+  EXPECT_EQ(kept, model.self_pairs.size());
+  EXPECT_GT(kept, 20u);  // most non-adjacent pairs do take part
+  // a home posture where a listed pair touches removes it
+  ChainVec folded = ChainVec::Zero(7);
+  folded[3] = -3.0;  // elbow folded: the hand comes down to the upper arm
+  folded[5] = 3.7;
+  const std::vector<ChainVec> ref{folded};
+  const ArmRepulsionModel with_home = makeArmRepulsionModel(arm, 0, ref);
+  EXPECT_LE(with_home.self_pairs.size(), model.self_pairs.size());
+}
+
+TEST(ArmRepulsion, SelfCollisionPushesTwoLinksApart) {
+  // The hand folded toward link 1 / link 2: a self pair within range, the torque separates it.
+  const Chain arm = loadBundledArm("panda");
+  const ArmRepulsionModel model = makeArmRepulsionModel(arm, 0);
+  ArmRepulsionData d = makeArmRepulsionData(arm, model);
+  ChainData kin = makeChainData(arm);
+  ArmRepulsionParams p;
+  p.obstacles.enabled = false;
+  p.self = {true, 2000.0, 0.06, 0.0};
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int tested = 0;
+  for (int s = 0; s < 400 && tested < 5; ++s) {
+    ChainVec q(7);
+    for (int i = 0; i < 7; ++i) {
+      const ChainJoint& j = arm.joints[static_cast<std::size_t>(i)];
+      q[i] = j.q_min + (j.q_max - j.q_min) * u(rng);
+    }
+    kinematicsAt(arm, kin, q);
+    armRepulsionTorque(arm, model, p, d, kin, ChainVec::Zero(7), {}, 0.0);
+    if (d.contact_count != 1 || d.contacts[0].distance <= 0.0) continue;
+    ++tested;
+    EXPECT_TRUE(d.contacts[0].self);
+    EXPECT_TRUE(d.self_clearance_exact);
+    EXPECT_EQ(d.self_clearance, d.contacts[0].distance);
+    const ArmContact c = d.contacts[0];
+    auto pairDistance = [&](const ChainVec& qq) {
+      ChainData k2 = makeChainData(arm);
+      chainKinematics(arm, k2, qq);
+      const auto ia = static_cast<std::size_t>(c.shape), ib = static_cast<std::size_t>(c.other);
+      return geometry::signedDistance(
+                 geometry::posed(model.shapes[ia], bodyPose(k2, model.body[ia])),
+                 geometry::posed(model.shapes[ib], bodyPose(k2, model.body[ib])))
+          .distance;
+    };
+    ChainVec delta = d.tau;
+    kin.llt.solveInPlace(delta);
+    const double h = 1e-6;
+    const double rdd = (pairDistance(q + h * delta) - pairDistance(q - h * delta)) / (2 * h);
+    EXPECT_NEAR(rdd, c.force, 1e-4 * c.force);
+    // and the torque is m f times the distance's gradient
+    for (int j = 0; j < 7; ++j) {
+      ChainVec qp = q, qm = q;
+      qp[j] += h;
+      qm[j] -= h;
+      const double grad = (pairDistance(qp) - pairDistance(qm)) / (2 * h);
+      EXPECT_NEAR(d.tau[j], c.mass * c.force * grad, 1e-5 * (1.0 + std::abs(d.tau[j])));
+    }
+  }
+  EXPECT_EQ(tested, 5) << "found too few postures with one self pair in range";
+}
+
+TEST(ArmRepulsion, AllocatesNothing) {
+  const Chain arm = loadBundledArm("panda");
+  const ArmRepulsionModel model = makeArmRepulsionModel(arm, 12);
+  ArmRepulsionData d = makeArmRepulsionData(arm, model);
+  ChainData kin = makeChainData(arm);
+  const ChainVec q = pandaReady();
+  kinematicsAt(arm, kin, q);
+  std::vector<MovingShape> obs;
+  for (int k = 0; k < 12; ++k) {
+    const Vec3 c = kin.p[static_cast<std::size_t>(k % 7)] + Vec3(0.05, 0.1, 0.0) * (k % 3);
+    switch (k % 5) {
+      case 0: obs.push_back({geometry::Sphere{c, 0.05}, Vec3(0.1, 0, 0)}); break;
+      case 1: obs.push_back({geometry::Box{c, Vec3(0.1, 0.2, 0.05), Mat3::Identity()}, Vec3::Zero()}); break;
+      case 2: obs.push_back({geometry::Capsule{c, c + Vec3(0, 0.2, 0), 0.03}, Vec3::Zero()}); break;
+      case 3: obs.push_back({geometry::Cylinder{c, Vec3::UnitZ(), 0.2, 0.04}, Vec3::Zero()}); break;
+      default: obs.push_back({geometry::HalfSpace{Vec3(0, 0, 0.05), Vec3::UnitZ()}, Vec3::Zero()});
+    }
+  }
+  ArmRepulsionParams p;
+  p.obstacles = {true, 5000.0, 0.1, 10.0};
+  p.self = {true, 5000.0, 0.05, 10.0};
+  armRepulsionTorque(arm, model, p, d, kin, ChainVec::Constant(7, 0.2), obs, 0.3);
+  ASSERT_GT(d.contact_count, 3u);
+  testsupport::AllocationCounter counter;
+  armRepulsionTorque(arm, model, p, d, kin, ChainVec::Constant(7, 0.2), obs, 0.4);
+  armClearance(model, d, obs, 0.4);
+  EXPECT_EQ(counter.stop(), 0u);
+}
+
+}  // namespace
+}  // namespace impnav
