@@ -5,7 +5,7 @@
 //                                  the arm (each 2–4 cm from a link, inside R = 5 cm) and
 //                                  self-collision on
 //   BM_ArmRepulsion_panda_boxes/N  the repulsion alone against N such boxes (cost vs obstacles)
-//   BM_ArmRepulsion_panda_far/N    N boxes all beyond R (the broad phase only)
+//   BM_ArmRepulsion_panda_far/N    N boxes all 10–60 cm from the arm, beyond R (broad phase only)
 //   BM_ArmRepulsion_panda_shapes/S the first S of the Panda's shapes, 10 boxes (cost vs shapes)
 //
 // The boxes are placed once, from a fixed seed: each beside a random link capsule, on a random
@@ -37,16 +37,17 @@ ChainVec pandaQd() {
   return qd;
 }
 
-// n boxes, each at `gap` in [lo, hi] from a random moving link shape of the arm at q.
+// n boxes, each at `gap` in [lo, hi] from a random moving link shape of the arm at q, and farther
+// than `others` from every shape.
 std::vector<geometry::MovingShape> boxesNear(const Chain& arm, const ChainVec& q, int n, double lo,
-                                             double hi, unsigned seed = 11) {
+                                             double hi, double others, unsigned seed = 11) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   ChainData kin = makeChainData(arm);
   chainKinematics(arm, kin, q);
   std::vector<geometry::MovingShape> out;
   while (static_cast<int>(out.size()) < n) {
-    const auto i = static_cast<std::size_t>((u(rng) + 1.0) * 0.5 * (arm.shapes.size() - 1) + 0.5);
+    const auto i = static_cast<std::size_t>((u(rng) + 1.0) * 0.5 * static_cast<double>(arm.shapes.size() - 1) + 0.5);
     const ChainShape& s = arm.shapes[i];
     if (s.body < 0) continue;
     const geometry::Shape link = geometry::posed(linkShapeOf(s), bodyPose(kin, s.body));
@@ -66,7 +67,7 @@ std::vector<geometry::MovingShape> boxesNear(const Chain& arm, const ChainVec& q
     bool clear = true;
     for (const ChainShape& t : arm.shapes)
       clear = clear && geometry::signedDistance(geometry::posed(linkShapeOf(t), bodyPose(kin, t.body)), b)
-                               .distance > 0.01;
+                               .distance > others;
     if (clear) out.push_back({b, Vec3::Zero()});
   }
   return out;
@@ -82,7 +83,7 @@ ArmRepulsionParams benchParams() {
 void BM_ControlStep_panda_10boxes(benchmark::State& state) {
   const Chain arm = loadBundledArm("panda");
   const ChainVec q = pandaQ(), qd = pandaQd();
-  const auto obs = boxesNear(arm, q, 10, 0.02, 0.04);
+  const auto obs = boxesNear(arm, q, 10, 0.02, 0.04, 0.01);
   const ArmRepulsionModel model = makeArmRepulsionModel(arm, obs.size());
   ArmRepulsionData rep = makeArmRepulsionData(arm, model);
   ChainImpedanceData imp = makeChainImpedanceData(arm);
@@ -127,21 +128,21 @@ void repulsionOnly(benchmark::State& state, const Chain& arm,
 
 void BM_ArmRepulsion_panda_boxes(benchmark::State& state) {
   const Chain arm = loadBundledArm("panda");
-  repulsionOnly(state, arm, boxesNear(arm, pandaQ(), static_cast<int>(state.range(0)), 0.02, 0.04),
+  repulsionOnly(state, arm, boxesNear(arm, pandaQ(), static_cast<int>(state.range(0)), 0.02, 0.04, 0.01),
                 true);
 }
 BENCHMARK(BM_ArmRepulsion_panda_boxes)->Arg(0)->Arg(1)->Arg(2)->Arg(5)->Arg(10)->Arg(20)->Arg(50);
 
 void BM_ArmRepulsion_panda_far(benchmark::State& state) {
   const Chain arm = loadBundledArm("panda");
-  repulsionOnly(state, arm, boxesNear(arm, pandaQ(), static_cast<int>(state.range(0)), 0.3, 0.6),
+  repulsionOnly(state, arm, boxesNear(arm, pandaQ(), static_cast<int>(state.range(0)), 0.1, 0.6, 0.1),
                 false);
 }
 BENCHMARK(BM_ArmRepulsion_panda_far)->Arg(10)->Arg(50);
 
 void BM_ArmRepulsion_panda_shapes(benchmark::State& state) {
   const Chain full = loadBundledArm("panda");
-  const auto obs = boxesNear(full, pandaQ(), 10, 0.02, 0.04);
+  const auto obs = boxesNear(full, pandaQ(), 10, 0.02, 0.04, 0.01);
   Chain arm = full;
   arm.shapes.resize(static_cast<std::size_t>(state.range(0)));
   repulsionOnly(state, arm, obs, true);

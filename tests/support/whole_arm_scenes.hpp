@@ -13,7 +13,7 @@
 //      (up to 50 times; the scene then says `valid = false`).
 //
 //   bar     the tool moves out, sideways and down (0.15–0.25, ±0.2–0.3, −0.1–−0.2 m); a bar (capsule, radius 2–3 cm, 16–28 cm long) across
-//           the forearm's (panda_link5) sweep where it has gone half its way, perpendicular to the sweep and to
+//           the forearm's (panda_link5) sweep where it has gone 70 % of its way, perpendicular to the sweep and to
 //           the forearm
 //   shelf   the tool moves up and in (the wrist rises); a horizontal shelf (box, 2 cm thick) whose
 //           underside is 3–6 cm below the highest point the elbow and wrist bodies reach
@@ -61,7 +61,7 @@ inline const char* toString(ArmSceneFamily f) {
   return "?";
 }
 
-inline constexpr double kToolMargin = 0.12;   // tool segment ↔ obstacle [m]
+inline constexpr double kToolMargin = 0.08;   // tool segment ↔ obstacle [m] (the hand reaches 4.7 cm past the tool point)
 inline constexpr double kStartMargin = 0.02;  // start posture ↔ obstacle [m]
 inline constexpr double kSceneDuration = 6.0; // [s]
 inline constexpr double kLoopDt = 1e-3;       // [s]
@@ -218,12 +218,12 @@ inline ArmScene makeArmScene(const Chain& arm, ArmSceneFamily family, std::uint6
           v.push_back(i);
       return v;
     };
-    // the first recorded step at which shape i's centre has gone half its way (or `least`)
-    auto halfway = [&](std::size_t i, double least) {
+    // the first recorded step at which shape i's centre has gone `part` of its way (or `least`)
+    auto halfway = [&](std::size_t i, double least, double part = 0.5) {
       const auto c0 = std::get<geometry::Capsule>(shapeAt(0, i));
       const auto c1 = std::get<geometry::Capsule>(shapeAt(qs.size() - 1, i));
       const Vec3 start = 0.5 * (c0.a + c0.b);
-      const double need = std::max(0.5 * (0.5 * (c1.a + c1.b) - start).norm(), least);
+      const double need = std::max(part * (0.5 * (c1.a + c1.b) - start).norm(), least);
       for (std::size_t k = 0; k + 1 < qs.size(); ++k) {
         const auto ck = std::get<geometry::Capsule>(shapeAt(k, i));
         if ((0.5 * (ck.a + ck.b) - start).norm() >= need) return k;
@@ -235,7 +235,7 @@ inline ArmScene makeArmScene(const Chain& arm, ArmSceneFamily family, std::uint6
       const std::vector<std::size_t> fore = bodiesOf(4, 4);
       const std::size_t i = fore[0];
       const double bar_radius = uni(0.02, 0.03);
-      const std::size_t mid = halfway(i, arm.shapes[i].radius + bar_radius + 0.1);
+      const std::size_t mid = halfway(i, arm.shapes[i].radius + bar_radius + 0.1, 0.7);
       const auto cap = std::get<geometry::Capsule>(shapeAt(mid, i));
       const auto cap2 = std::get<geometry::Capsule>(shapeAt(mid + 1, i));
       const Vec3 c = 0.5 * (cap.a + cap.b), sweep = 0.5 * (cap2.a + cap2.b) - c;
