@@ -18,6 +18,12 @@ target_compile_definitions(impnav_tests PRIVATE
 add_dependencies(impnav_tests impnav_cli)
 gtest_discover_tests(impnav_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+# The whole-arm avoidance rates over many seeded scenes (docs/whole-arm.md): a program, not a
+# test; built only when asked for (--target impnav_whole_arm_rates).
+add_executable(impnav_whole_arm_rates EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/tools/whole_arm_rates.cpp)
+target_include_directories(impnav_whole_arm_rates PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(impnav_whole_arm_rates PRIVATE impnav fcl impnav_warnings impnav_build_flags)
+
 # An outside project finds the installed impnav with find_package(impnav).
 add_test(NAME find_package_consumer
   COMMAND ${CMAKE_COMMAND}

@@ -4,13 +4,17 @@
 // Closed forms (exact to rounding):
 //   point/segment cores against each other (sphere–sphere, sphere–capsule, capsule–capsule);
 //   a point core against a box or a cylinder (sphere–box, sphere–cylinder), inside included;
-//   any shape against a half-space: its support point along −normal.
-// Everything else (capsule–box, capsule–cylinder, box–box, box–cylinder, cylinder–cylinder) runs
-// GJK/EPA on the cores.
+//   any shape against a half-space: its support point along −normal;
+//   a capsule against a box when its core segment misses the box (the convex piecewise-quadratic
+//   squared distance along the segment, minimized piece by piece).
+// Everything else (capsule–box with the segment meeting the box, capsule–cylinder, box–box,
+// box–cylinder, cylinder–cylinder) runs GJK/EPA on the cores.
 #include "impnav/geometry/distance.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
 
 #include "distance_convex.hpp"
 
@@ -116,6 +120,81 @@ DistanceResult pointBox(const Vec3& p, const Box& box) {
   return r;
 }
 
+// A segment p0–p1 (as A) against a box (as B) when they are apart: in the box frame the squared
+// distance of the point x(t) = q0 + t d to the box, f(t) = Σ_i max(|x_i(t)| − h_i, 0)², is a
+// convex piecewise quadratic in t with its pieces split where some x_i(t) = ±h_i; each piece's
+// minimum is closed-form, and the smallest over the pieces is the global one. Returns false if
+// the segment meets the box (min f = 0: the caller's GJK/EPA measures the depth).
+bool segmentBoxApart(const Vec3& p0, const Vec3& p1, const Box& box, DistanceResult& r) {
+  const Vec3 h = 0.5 * box.size;
+  const Vec3 q0 = box.rotation.transpose() * (p0 - box.center);
+  const Vec3 d = box.rotation.transpose() * (p1 - p0);
+  // Slab test first: a segment that meets the box (rounding at the faces included) goes to GJK.
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 3; ++i) {
+    if (d[i] == 0.0) {
+      if (std::abs(q0[i]) > h[i]) {
+        lo = 2.0;  // parallel to the slab and outside it
+        break;
+      }
+      continue;
+    }
+    double ta = (-h[i] - q0[i]) / d[i], tb = (h[i] - q0[i]) / d[i];
+    if (ta > tb) std::swap(ta, tb);
+    lo = std::max(lo, ta);
+    hi = std::min(hi, tb);
+  }
+  if (lo <= hi + 1e-12) return false;
+  std::array<double, 8> cuts{};
+  int n = 0;
+  cuts[n++] = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    if (d[i] == 0.0) continue;
+    for (const double c : {-h[i], h[i]}) {
+      const double t = (c - q0[i]) / d[i];
+      if (t > 0.0 && t < 1.0) cuts[n++] = t;
+    }
+  }
+  cuts[n++] = 1.0;
+  for (int i = 1; i < n; ++i)  // insertion sort of at most 8 values
+    for (int j = i; j > 0 && cuts[j - 1] > cuts[j]; --j) std::swap(cuts[j - 1], cuts[j]);
+  auto f = [&](double t) {
+    const Vec3 x = q0 + t * d;
+    return (x.cwiseAbs() - h).cwiseMax(0.0).squaredNorm();
+  };
+  double best_t = 0.0, best = f(0.0);
+  for (int k = 0; k + 1 < n; ++k) {
+    const double ta = cuts[k], tb = cuts[k + 1];
+    if (!(tb > ta)) continue;
+    const Vec3 xm = q0 + 0.5 * (ta + tb) * d;
+    double num = 0.0, den = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      if (std::abs(xm[i]) <= h[i]) continue;
+      const double c = xm[i] > 0.0 ? h[i] : -h[i];
+      num -= d[i] * (q0[i] - c);
+      den += d[i] * d[i];
+    }
+    const double t = den > 0.0 ? std::clamp(num / den, ta, tb) : ta;
+    for (const double cand : {t, tb}) {
+      const double v = f(cand);
+      if (v < best) {
+        best = v;
+        best_t = cand;
+      }
+    }
+  }
+  if (!(best > 0.0)) return false;
+  const Vec3 x = q0 + best_t * d;
+  const Vec3 clamped = x.cwiseMax(-h).cwiseMin(h);
+  r.point_a = p0 + best_t * (p1 - p0);
+  r.point_b = box.center + box.rotation * clamped;
+  const Vec3 gap = r.point_b - r.point_a;
+  r.distance = gap.norm();
+  if (!(r.distance > 0.0)) return false;
+  r.normal = gap / r.distance;
+  return true;
+}
+
 // Point p (as A) against a cylinder (as B).
 DistanceResult pointCylinder(const Vec3& p, const Cylinder& cyl) {
   const Vec3 rel = p - cyl.center;
@@ -211,6 +290,11 @@ DistanceResult ordered(const Shape& a, const Shape& b) {
     const Vec3 fallback = x.norm() > 1e-12 * u.norm() * w.norm() ? Vec3(x.normalized())
                                                                  : perpendicular(u);
     return inflate(c.a + s * u, e.a + t * w, c.radius, e.radius, fallback);
+  }
+  if (ka == ShapeKind::capsule && kb == ShapeKind::box) {
+    const Capsule& c = std::get<Capsule>(a);
+    DistanceResult r;
+    if (segmentBoxApart(c.a, c.b, std::get<Box>(b), r)) return addMargins(r, c.radius, 0.0);
   }
   const Core ca = detail::coreOf(a), cb = detail::coreOf(b);
   return addMargins(detail::coreDistance(ca, cb), ca.margin, cb.margin);

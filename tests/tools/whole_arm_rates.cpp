@@ -1,0 +1,67 @@
+// The rates of whole-arm avoidance over many seeded scenes (tests/support/whole_arm_scenes.hpp):
+// per family, how many scenes the generator made, how often the impedance controller alone
+// collides (always, by construction), how often the whole-arm repulsion keeps every link clear
+// (FCL on the recorded trajectory, self pairs included) and how often it reaches the target;
+// every failure listed with its seed. docs/whole-arm.md has the numbers.
+//
+//   cmake --build --preset ci --target impnav_whole_arm_rates
+//   build/ci/tests/impnav_whole_arm_rates [SEEDS=50] [FIRST_SEED=0]
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "impnav/model/chain_loader.hpp"
+#include "support/whole_arm_scenes.hpp"
+
+using namespace impnav;
+using namespace impnav::testsupport;
+
+int main(int argc, char** argv) {
+  const int seeds = argc > 1 ? std::atoi(argv[1]) : 50;
+  const int first = argc > 2 ? std::atoi(argv[2]) : 0;
+  const Chain arm = loadBundledArm("panda");
+  std::printf("| family | scenes | impedance alone collides | whole arm: clear | reached (5 mm) | "
+              "final error median / max [m] | min clearance [m] |\n|---|---|---|---|---|---|---|\n");
+  std::vector<std::string> failures;
+  for (ArmSceneFamily f : {ArmSceneFamily::bar, ArmSceneFamily::shelf, ArmSceneFamily::table,
+                           ArmSceneFamily::crossing}) {
+    int made = 0, collided = 0, clear = 0, reached = 0;
+    std::vector<double> errors;
+    double min_clear = 1e9;
+    for (int s = first; s < first + seeds; ++s) {
+      const ArmScene sc = makeArmScene(arm, f, static_cast<std::uint64_t>(s));
+      if (!sc.valid) {
+        failures.push_back(std::string(toString(f)) + " seed " + std::to_string(s) +
+                           ": no scene (50 draws broke a condition)");
+        continue;
+      }
+      ++made;
+      collided += sc.baseline_clearance < 0.0;
+      const ArmLoopOutcome o = runArmLoop(arm, sc, true, sceneRepulsion());
+      const bool ok = o.finite && o.min_clearance > 0.0 && o.min_self_clearance > 0.0;
+      clear += ok;
+      reached += o.reached;
+      errors.push_back(o.final_error);
+      min_clear = std::min(min_clear, o.min_clearance);
+      if (!ok || !o.reached) {
+        char line[300];
+        std::snprintf(line, sizeof line,
+                      "%s seed %d: %s%s clearance %.4f m (%s), self %.4f m, final error %.4f m",
+                      toString(f), s, ok ? "" : "COLLIDED ", o.reached ? "" : "not reached;",
+                      o.min_clearance, o.closest_link.c_str(), o.min_self_clearance, o.final_error);
+        failures.emplace_back(line);
+      }
+    }
+    std::sort(errors.begin(), errors.end());
+    const double median = errors.empty() ? 0.0 : errors[errors.size() / 2];
+    const double worst = errors.empty() ? 0.0 : errors.back();
+    std::printf("| %s | %d | %d | %d | %d | %.4f / %.4f | %.4f |\n", toString(f), made, collided,
+                clear, reached, median, worst, min_clear);
+    std::fflush(stdout);
+  }
+  std::printf("\nfailures:\n");
+  for (const std::string& s : failures) std::printf("- %s\n", s.c_str());
+  return 0;
+}
