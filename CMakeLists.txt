@@ -12,6 +12,10 @@ option(IMPNAV_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer
 # The Python module (python/, docs/python.md). OFF in the asan and fuzz presets: a sanitized
 # extension cannot be loaded by a normal python3.
 option(IMPNAV_BUILD_PYTHON "Build the Python module impnav (pybind11, numpy)" ON)
+# Precompiled headers for the test binary and the CLI (never the library: its headers must stay
+# self-contained for the projects that include them). The heavy third-party headers (CLI11,
+# GoogleTest, Eigen, nlohmann-json) are then parsed once per target instead of once per file.
+option(IMPNAV_PCH "Precompile the third-party headers of the tests and the CLI" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -67,6 +71,10 @@ target_sources(impnav_cli PRIVATE ${IMPNAV_CLI_SOURCES})
 set_target_properties(impnav_cli PROPERTIES OUTPUT_NAME impnav)
 target_link_libraries(impnav_cli PRIVATE impnav CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
   yaml-cpp impnav_warnings impnav_build_flags)
+if(IMPNAV_PCH)
+  target_precompile_headers(impnav_cli PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <fmt/format.h>
+    <Eigen/Dense> <filesystem> <string> <vector>)
+endif()
 # The CLI finds the bundled scenarios next to the sources when run from the build tree, and under
 # share/impnav when installed.
 target_compile_definitions(impnav_cli PRIVATE

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up (Debian packages), builds with warnings as errors, and runs the whole test suite; then
-# the same suite under AddressSanitizer + UndefinedBehaviorSanitizer, and each libFuzzer target
-# for a few seconds on its seed corpus (docs/robustness.md).
+# the same suite under AddressSanitizer + UndefinedBehaviorSanitizer (clang; the same build holds
+# the libFuzzer targets), and each libFuzzer target for a few seconds on its seed corpus
+# (docs/robustness.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
@@ -11,6 +12,4 @@ ctest --preset ci -j"$(nproc)"
 cmake --preset asan
 cmake --build --preset asan -j"$(nproc)"
 ctest --preset asan -j"$(nproc)"
-cmake --preset fuzz
-cmake --build --preset fuzz -j"$(nproc)" --target fuzz_scenario fuzz_inspect_line fuzz_urdf
 fuzz/run.sh 10

@@ -16,6 +16,10 @@ target_compile_definitions(impnav_tests PRIVATE
   IMPNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   IMPNAV_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 add_dependencies(impnav_tests impnav_cli)
+if(IMPNAV_PCH)
+  target_precompile_headers(impnav_tests PRIVATE <gtest/gtest.h> <Eigen/Dense>
+    <nlohmann/json.hpp> <fmt/format.h> <filesystem> <string> <vector>)
+endif()
 gtest_discover_tests(impnav_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The whole-arm avoidance rates over many seeded scenes (docs/whole-arm.md): a program, not a

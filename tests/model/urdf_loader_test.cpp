@@ -192,6 +192,25 @@ TEST(UrdfLoader, TwoParentsOrAMissingParent) {
   EXPECT_HAS(m2, "loose");
 }
 
+// Found by fuzz_urdf: joints that form a cycle, or a link that is its own parent. urdfdom leaks
+// what it built for these (fuzz/lsan.supp); impnav must still refuse them with one line.
+TEST(UrdfLoader, JointCycleIsRefused) {
+  const std::string joints =
+      "<link name=\"a\"/><link name=\"b\"/>"
+      "<joint name=\"j1\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
+      "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>"
+      "<joint name=\"j2\" type=\"revolute\"><parent link=\"PARENT\"/><child link=\"CHILD\"/>"
+      "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>";
+  auto robot = [&](const std::string& parent, const std::string& child) {
+    std::string j = joints;
+    j.replace(j.find("PARENT"), 6, parent);
+    j.replace(j.find("CHILD"), 5, child);
+    return "<robot name=\"r\">" + j + "</robot>";
+  };
+  EXPECT_HAS(errorOf(robot("b", "a")), "root link");  // a -> b -> a: no link is the root
+  EXPECT_HAS(errorOf(robot("b", "b")), "link 'b' has two parents");  // b is its own parent
+}
+
 TEST(UrdfLoader, ContinuousJointHasNoLimitsAndFrictionIsRead) {
   Parts p;
   p.joint1_type = "continuous";
