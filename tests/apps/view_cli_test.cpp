@@ -2,7 +2,6 @@
 // for every run: a page per folder, exit 2 with the folder and the reason for a bad one, and a
 // run that never fails for want of the viewer bundle.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -11,43 +10,18 @@
 #include <string>
 
 #include "report/synth.hpp"
+#include "support/cli_run.hpp"
 
 namespace impnav {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
-
-Result cli(const std::string& env, const std::string& args) {
-  const std::string command = env + " '" + IMPNAV_CLI_PATH + "' " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(command.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  std::size_t got = 0;
-  while ((got = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, got);
-  const int w = pclose(p);
-  r.status = WIFEXITED(w) ? WEXITSTATUS(w) : -1;
-  return r;
+testing::CliRun cli(const std::string& env, const std::string& args) {
+  return testing::runCli(args, env);
 }
 
-fs::path tmpDir(const std::string& name) {
-  const fs::path d = fs::path(IMPNAV_TEST_TMP) / "view_cli" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path tmpDir(const std::string& name) { return testing::freshDir("view_cli", name); }
 
 TEST(ViewCli, WritesEachFolderAndFailsOnTheBadOne) {
   const fs::path root = tmpDir("folders");
@@ -56,12 +30,12 @@ TEST(ViewCli, WritesEachFolderAndFailsOnTheBadOne) {
   testing::writeSynthRun(root / "a", testing::planarAroundCircle("a"));
   fs::create_directories(root / "no_csv");
   const std::string env = "IMPNAV_VIEWER='" + script.string() + "'";
-  Result r = cli(env, fmt::format("view '{}' '{}'", (root / "a").string(),
+  testing::CliRun r = cli(env, fmt::format("view '{}' '{}'", (root / "a").string(),
                                   (root / "no_csv").string()));
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("no_csv/trajectory.csv: missing"), std::string::npos) << r.output;
   ASSERT_TRUE(fs::exists(root / "a" / "view.html")) << r.output;
-  EXPECT_NE(slurp(root / "a" / "view.html").find("/* the test's viewer */"), std::string::npos);
+  EXPECT_NE(testing::slurp(root / "a" / "view.html").find("/* the test's viewer */"), std::string::npos);
 
   r = cli(env, fmt::format("view '{}'", (root / "missing").string()));
   EXPECT_EQ(r.status, 2) << r.output;
@@ -82,7 +56,7 @@ TEST(ViewCli, RunWritesTheViewOrWarnsOnce) {
   std::ofstream(script) << "/* viewer */";
   const std::string a = (fs::path(IMPNAV_SOURCE_DIR) / "scenarios/examples/01_static_target.yaml").string();
   const std::string b = (fs::path(IMPNAV_SOURCE_DIR) / "scenarios/thesis/fig4_2_2.yaml").string();
-  Result r = cli("IMPNAV_VIEWER='" + script.string() + "'",
+  testing::CliRun r = cli("IMPNAV_VIEWER='" + script.string() + "'",
                  fmt::format("run --quiet '{}' --out '{}'", b, (root / "with").string()));
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(fs::exists(root / "with/fig4_2_2/view.html")) << r.output;

@@ -5,11 +5,12 @@
 //
 //   node check_report.mjs REPORT/index.html [--screenshot FILE.png] [--width PX]
 //
-// Chromium: $IMPNAV_CHROMIUM or /usr/bin/chromium (scripts/setup.sh installs it and, with
-// `npm ci` in this folder, playwright-core, which drives it over the DevTools protocol).
+// Chromium: see chromium.mjs.
 import fs from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath, pathToFileURL } from 'node:url';
+import { pathToFileURL } from 'node:url';
+
+import { launchChromium } from './chromium.mjs';
 
 const args = process.argv.slice(2);
 let index = null;
@@ -34,30 +35,8 @@ if (!fs.existsSync(index)) {
   process.exit(1);
 }
 
-let chromium;
-try {
-  ({ chromium } = await import('playwright-core'));
-} catch (e) {
-  const here = path.dirname(fileURLToPath(import.meta.url));
-  console.error(`check_report: playwright-core is not installed in ${here} ` +
-                `(run scripts/setup.sh, or 'npm ci' there): ${e.message}`);
-  process.exit(1);
-}
-
-const executablePath = process.env.IMPNAV_CHROMIUM || '/usr/bin/chromium';
-if (!fs.existsSync(executablePath)) {
-  console.error(`check_report: ${executablePath} not found (scripts/setup.sh installs Debian's ` +
-                'chromium)');
-  process.exit(1);
-}
-
 const problems = [];
-const browser = await chromium.launch({
-  executablePath,
-  headless: true,
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
-         '--disable-component-update', '--disable-sync', '--no-first-run'],
-});
+const browser = await launchChromium('check_report', ['--disable-gpu']);
 try {
   const page = await browser.newPage({ viewport: { width, height: 1000 } });
   page.on('console', (m) => {

@@ -10,11 +10,12 @@
 //
 // With --screenshot-dir, leaves DIR/<run>-start.png and DIR/<run>-end.png (the whole page), and
 // with --at also DIR/<run>-at.png at that instant.
-// Chromium: $IMPNAV_CHROMIUM or /usr/bin/chromium (scripts/setup.sh installs it and
-// playwright-core). Playwright starts it with a new empty profile of its own.
+// Chromium: see chromium.mjs.
 import fs from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath, pathToFileURL } from 'node:url';
+import { pathToFileURL } from 'node:url';
+
+import { launchChromium } from './chromium.mjs';
 
 const args = process.argv.slice(2);
 const views = [];
@@ -42,22 +43,6 @@ for (const v of views)
                   'viewer.js built: scripts/setup.sh?)');
     process.exit(1);
   }
-
-let chromium;
-try {
-  ({ chromium } = await import('playwright-core'));
-} catch (e) {
-  const here = path.dirname(fileURLToPath(import.meta.url));
-  console.error(`check_view: playwright-core is not installed in ${here} ` +
-                `(run scripts/setup.sh, or 'npm ci' there): ${e.message}`);
-  process.exit(1);
-}
-const executablePath = process.env.IMPNAV_CHROMIUM || '/usr/bin/chromium';
-if (!fs.existsSync(executablePath)) {
-  console.error(`check_view: ${executablePath} not found (scripts/setup.sh installs Debian's ` +
-                'chromium)');
-  process.exit(1);
-}
 
 // What the canvas shows, from a screenshot of the page with its panels hidden (reading the WebGL
 // canvas back in the page would stall the GPU and say so on the console): how many pixels are
@@ -194,16 +179,11 @@ async function checkView(view, name, page) {
               `at t=0, ${last.drawn} at t=${end}, ${last.changed} changed`);
   }
 
-const browser = await chromium.launch({
-  executablePath,
-  headless: true,
-  // WebGL without a GPU: ANGLE on SwiftShader, Chromium's software Vulkan, as the GPU. Not
-  // --disable-gpu: then the software compositor reads every WebGL frame back and the driver
-  // warns on the console ("GPU stall due to ReadPixels").
-  args: ['--headless', '--no-sandbox', '--disable-quic', '--no-first-run',
-         '--disable-background-networking', '--disable-component-update', '--disable-sync',
-         '--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
-});
+// WebGL without a GPU: ANGLE on SwiftShader, Chromium's software Vulkan, as the GPU. Not
+// --disable-gpu: then the software compositor reads every WebGL frame back and the driver
+// warns on the console ("GPU stall due to ReadPixels").
+const browser = await launchChromium('check_view', ['--disable-quic', '--use-gl=angle',
+  '--use-angle=swiftshader', '--enable-unsafe-swiftshader']);
 try {
   decoder = await browser.newPage();
   for (const view of views) {

@@ -2,7 +2,6 @@
 // the pictures appear, bad input exits 2 with one line naming the file, and `figures
 // --report-only` rewrites the report from existing runs.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <fstream>
@@ -10,37 +9,16 @@
 #include <string>
 
 #include "report/synth.hpp"
+#include "support/cli_run.hpp"
 
 namespace impnav {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
+using testing::runCli;
 
-// Runs the CLI with a shell-quoted argument string (the test's own fixed arguments).
-Result cli(const std::string& args) {
-  const std::string command = std::string("'") + IMPNAV_CLI_PATH + "' " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(command.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  std::size_t got = 0;
-  while ((got = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, got);
-  const int w = pclose(p);
-  r.status = WIFEXITED(w) ? WEXITSTATUS(w) : -1;
-  return r;
-}
-
-fs::path tmpDir(const std::string& name) {
-  const fs::path d = fs::path(IMPNAV_TEST_TMP) / "report_cli" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path tmpDir(const std::string& name) { return testing::freshDir("report_cli", name); }
 
 TEST(PlotCli, DrawsEachRunAndAnOverlay) {
   const fs::path root = tmpDir("plot");
@@ -49,7 +27,7 @@ TEST(PlotCli, DrawsEachRunAndAnOverlay) {
   const testing::SynthRun b = testing::planarAroundCircle("b");
   testing::writeSynthRun(root / "a", a);
   testing::writeSynthRun(root / "b", b);
-  const Result r = cli(fmt::format("plot '{}' '{}' --overlay '{}' --label first --label second "
+  const testing::CliRun r = runCli(fmt::format("plot '{}' '{}' --overlay '{}' --label first --label second "
                                    "--title 'A and B'", (root / "a").string(),
                                    (root / "b").string(), (root / "ab").string()));
   EXPECT_EQ(r.status, 0) << r.output;
@@ -63,14 +41,14 @@ TEST(PlotCli, BadInputExitsTwoAndNamesTheFile) {
   testing::SynthRun a;
   testing::writeSynthRun(root / "good", a);
   fs::create_directories(root / "empty");
-  const Result r = cli(fmt::format("plot '{}' '{}'", (root / "empty").string(),
+  const testing::CliRun r = runCli(fmt::format("plot '{}' '{}'", (root / "empty").string(),
                                    (root / "good").string()));
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find((root / "empty" / "trajectory.csv").string() + ": no such file"),
             std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(root / "good" / "path.png")) << "the good folder is still drawn";
-  EXPECT_EQ(cli(fmt::format("plot '{}' --label x", (root / "good").string())).status, 2);
-  EXPECT_EQ(cli(fmt::format("plot '{}' --no-png --no-svg", (root / "good").string())).status, 2);
+  EXPECT_EQ(runCli(fmt::format("plot '{}' --label x", (root / "good").string())).status, 2);
+  EXPECT_EQ(runCli(fmt::format("plot '{}' --no-png --no-svg", (root / "good").string())).status, 2);
 }
 
 TEST(FiguresCli, ReportOnlyRewritesTheReportFromExistingRuns) {
@@ -85,7 +63,7 @@ figures:
   - {id: two, figures: "3.1.3", title: t, claim: c, runs: [ghost],
      checks: [{metric: reached, op: "==", value: true}]}
 )yaml";
-  const Result r = cli(fmt::format("figures --report-only --manifest '{}' --out '{}'",
+  const testing::CliRun r = runCli(fmt::format("figures --report-only --manifest '{}' --out '{}'",
                                    (root / "figures.yaml").string(), (root / "out").string()));
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("1 of 2 figures reproduced; open the report: file://"),
@@ -94,13 +72,13 @@ figures:
   EXPECT_TRUE(fs::exists(root / "out" / "runs" / "line" / "path.png"));
 
   // Running it needs every scenario file: a missing one is bad input, and nothing runs.
-  const Result missing = cli(fmt::format("figures --manifest '{}' --out '{}'",
+  const testing::CliRun missing = runCli(fmt::format("figures --manifest '{}' --out '{}'",
                                          (root / "figures.yaml").string(),
                                          (root / "out2").string()));
   EXPECT_EQ(missing.status, 2) << missing.output;
   EXPECT_NE(missing.output.find("line.yaml"), std::string::npos) << missing.output;
   EXPECT_FALSE(fs::exists(root / "out2"));
-  EXPECT_EQ(cli(fmt::format("figures --report-only --manifest '{}' --out '{}' --only nope",
+  EXPECT_EQ(runCli(fmt::format("figures --report-only --manifest '{}' --out '{}' --only nope",
                             (root / "figures.yaml").string(), (root / "out").string())).status, 2);
 
   // A check on a field summary.json does not have is a manifest error: exit 2, on the page too.
@@ -109,7 +87,7 @@ figures:
   - {id: one, figures: "3.1.1", title: t, claim: c, runs: [line],
      checks: [{metric: reachd, op: "==", value: true}]}
 )yaml";
-  const Result typo = cli(fmt::format("figures --report-only --manifest '{}' --out '{}'",
+  const testing::CliRun typo = runCli(fmt::format("figures --report-only --manifest '{}' --out '{}'",
                                       (root / "typo.yaml").string(), (root / "out").string()));
   EXPECT_EQ(typo.status, 2) << typo.output;
   EXPECT_NE(typo.output.find("'reachd' is not a field"), std::string::npos) << typo.output;

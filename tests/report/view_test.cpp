@@ -16,6 +16,7 @@
 #include "impnav/io/scenario.hpp"
 #include "impnav/model/parameters.hpp"
 #include "report/synth.hpp"
+#include "support/cli_run.hpp"
 
 namespace impnav {
 namespace {
@@ -23,23 +24,11 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 
-fs::path tmpDir(const std::string& name) {
-  const fs::path d = fs::path(IMPNAV_TEST_TMP) / "view" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path tmpDir(const std::string& name) { return testing::freshDir("view", name); }
 
 std::vector<std::string> csvLines(const fs::path& f) {
   std::vector<std::string> lines;
-  std::istringstream in(slurp(f));
+  std::istringstream in(testing::slurp(f));
   for (std::string l; std::getline(in, l);) lines.push_back(l);
   return lines;
 }
@@ -186,7 +175,7 @@ TEST(ViewData, ClosestPointPairsOnlyWhileTheFieldActs) {
   EXPECT_GT(idle, 0u);
 
   // Without a repulsive field nothing acts, whatever the sensor saw.
-  json summary = json::parse(slurp(dir / "summary.json"));
+  json summary = json::parse(testing::slurp(dir / "summary.json"));
   summary["controller"]["repulsion"] = nullptr;
   std::ofstream(dir / "summary.json") << summary.dump();
   const json off = loadViewData(dir).json;
@@ -197,7 +186,7 @@ TEST(ViewData, ClosestPointPairsOnlyWhileTheFieldActs) {
 TEST(ViewData, ShapeListCarriesEveryShapeAndItsVelocity) {
   const fs::path dir = tmpDir("shapes");
   testing::writeSynthRun(dir, testing::spatialAroundSphere("shapes"));
-  json summary = json::parse(slurp(dir / "summary.json"));
+  json summary = json::parse(testing::slurp(dir / "summary.json"));
   summary["obstacles"] = json::parse(R"([
     {"center": [0.4, 0.0, 0.25], "radius": 0.05, "velocity": [0.0, 0.1, 0.0]},
     {"shape": "box", "center": [0.5, 0.0, 0.2], "size": [0.3, 0.6, 0.02],
@@ -303,7 +292,7 @@ TEST(ViewData, ToolOrientationFromTheQuatColumns) {
 TEST(ViewHtml, DataCannotCloseItsScriptElement) {
   const fs::path dir = tmpDir("html");
   testing::writeSynthRun(dir, testing::planarAroundCircle("html"));
-  json summary = json::parse(slurp(dir / "summary.json"));
+  json summary = json::parse(testing::slurp(dir / "summary.json"));
   summary["description"] = "a </script><script>alert('x')</script> & <b>bold</b>";
   summary["scenario"] = "a<b>&\"c";
   std::ofstream(dir / "summary.json") << summary.dump();
@@ -329,7 +318,7 @@ TEST(ViewHtml, DataCannotCloseItsScriptElement) {
 TEST(ViewHtml, TextThatIsNotUtf8IsReplacedNotFatal) {
   const fs::path dir = tmpDir("utf8");
   testing::writeSynthRun(dir, testing::planarAroundCircle("utf8"));
-  std::string csv = slurp(dir / "trajectory.csv");
+  std::string csv = testing::slurp(dir / "trajectory.csv");
   const std::size_t at = csv.find(",impedance,");  // the first row's mode
   ASSERT_NE(at, std::string::npos);
   csv.replace(at, 11, ",imp\xff\xfe,");
@@ -347,7 +336,7 @@ TEST(ViewWrite, WritesThePageWithTheScriptInlined) {
   o.viewer_script = script;
   const ViewResult r = writeView(dir, o);
   EXPECT_EQ(r.file, dir / "view.html");
-  const std::string html = slurp(r.file);
+  const std::string html = testing::slurp(r.file);
   EXPECT_EQ(html.size(), r.bytes);
   EXPECT_NE(html.find("/* fake viewer */"), std::string::npos);
   EXPECT_GT(r.rows, r.frames);
@@ -405,7 +394,7 @@ TEST(ViewWrite, BadRunFoldersSayWhatIsWrongAndWriteNothing) {
 
   const fs::path panda = root / "panda";
   testing::writeSynthRun(panda, testing::spatialAroundSphere("panda"));
-  json s = json::parse(slurp(panda / "summary.json"));
+  json s = json::parse(testing::slurp(panda / "summary.json"));
   s["robot"] = "panda";
   std::ofstream(panda / "summary.json") << s.dump();
   e = errorOf([&] { writeView(panda, o); });
