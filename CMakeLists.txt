@@ -15,7 +15,8 @@ option(IMPNAV_BUILD_PYTHON "Build the Python module impnav (pybind11, numpy)" ON
 # Precompiled headers for the test binary and the CLI (never the library: its headers must stay
 # self-contained for the projects that include them). The heavy third-party headers (CLI11,
 # GoogleTest, Eigen, nlohmann-json) are then parsed once per target instead of once per file.
-option(IMPNAV_PCH "Precompile the third-party headers of the tests and the CLI" ON)
+# The presets turn it on.
+option(IMPNAV_PCH "Precompile the third-party headers of the tests and the CLI" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
