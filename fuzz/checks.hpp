@@ -17,6 +17,7 @@
 #include "impnav/io/outputs.hpp"
 #include "impnav/io/parse.hpp"
 #include "impnav/io/scenario.hpp"
+#include "impnav/sim/chain_simulate.hpp"
 #include "impnav/sim/simulate.hpp"
 
 namespace impnav::fuzzcheck {
@@ -27,12 +28,12 @@ inline constexpr const char* kOrigin = "fuzz.yaml";
 
 namespace detail {
 
-template <int N>
-std::string runFew(Scenario<N> sc) {
+template <class Sc>  // Scenario<N> or ChainScenario
+std::string runFew(Sc sc) {
   // A loaded scenario "can always start": run at most 20 steps of it and write its outputs.
   sc.duration = std::min(sc.duration, 20.0 * sc.dt);
-  const SimResult<N> res = simulate(sc);
-  for (const StepRecord<N>& r : res.records) {
+  const auto res = simulate(sc);
+  for (const auto& r : res.records) {
     if (!r.q.allFinite() || !r.qd.allFinite() || !r.tau.allFinite() || !r.x.allFinite() ||
         !r.target.allFinite() || !std::isfinite(r.t))
       return "a recorded step is not finite";

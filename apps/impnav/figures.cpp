@@ -65,9 +65,6 @@ Manifest select(const Manifest& all, const std::vector<std::string>& only) {
   return m;
 }
 
-std::string scenarioName(const AnyScenario& s) {
-  return std::visit([](const auto& sc) { return sc.name; }, s);
-}
 
 int figuresCommand(const FiguresOptions& o) {
   const fs::path manifest_file =

@@ -21,6 +21,7 @@
 #include "impnav/io/outputs.hpp"
 #include "impnav/io/run.hpp"
 #include "impnav/io/scenario.hpp"
+#include "impnav/sim/chain_simulate.hpp"
 #include "impnav/sim/simulate.hpp"
 #include "progress.hpp"
 
@@ -36,10 +37,6 @@ struct RunCommandOptions {
   bool quiet = false;
   bool force = false;
 };
-
-std::string scenarioName(const AnyScenario& s) {
-  return std::visit([](const auto& sc) { return sc.name; }, s);
-}
 
 // Beyond this a word is said before the run starts [bytes].
 constexpr std::uint64_t kLargeCsvBytes = 1'000'000'000;
@@ -63,7 +60,7 @@ std::optional<double> freeBytes(fs::path out) {
 void warnLargeOutput(const AnyScenario& any, const std::string& out) {
   std::visit(
       [&](const auto& sc) {
-        constexpr int n = std::decay_t<decltype(sc.start_x)>::RowsAtCompileTime;
+        const int n = scenarioDof(any);
         const long rows = recordedRows(sc);
         const std::uint64_t bytes = expectedTrajectoryBytes(n, !sc.obstacles.empty(), rows);
         if (bytes < kLargeCsvBytes) return;

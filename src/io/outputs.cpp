@@ -8,33 +8,12 @@
 #include <fmt/format.h>
 
 #include "impnav/core/error.hpp"
+#include "output_parts.hpp"
 
 namespace impnav {
 namespace {
 
-template <int N>
-nlohmann::ordered_json vecJson(const Vec<N>& v) {
-  nlohmann::ordered_json a = nlohmann::ordered_json::array();
-  for (int i = 0; i < N; ++i) a.push_back(v[i]);
-  return a;
-}
-
-nlohmann::ordered_json optJson(const std::optional<double>& v) {
-  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
-}
-
-const char* motionName(TargetMotion m) {
-  switch (m) {
-    case TargetMotion::fixed: return "static";
-    case TargetMotion::line: return "line";
-    case TargetMotion::circle: return "circle";
-  }
-  return "?";
-}
-
-}  // namespace
-
-namespace {
+using namespace output_detail;  // NOLINT: shared with chain_outputs.cpp
 
 template <int N>
 void appendCsvHeader(fmt::memory_buffer& buf) {
@@ -74,8 +53,6 @@ void appendCsvRow(fmt::memory_buffer& buf, const StepRecord<N>& r) {
   fmt::format_to(out, ",{}\n", flagsText(r.flags));
 }
 
-constexpr std::size_t kCsvFlushBytes = 1u << 20;  // the writer's buffer [bytes]
-
 }  // namespace
 
 template <int N>
@@ -86,28 +63,22 @@ std::string trajectoryCsv(const SimResult<N>& result) {
   return fmt::to_string(buf);
 }
 
-template <int N>
-TrajectoryCsvWriter<N>::TrajectoryCsvWriter(const std::filesystem::path& file) : file_(file) {
+BufferedCsvFile::BufferedCsvFile(const std::filesystem::path& file) : file_(file) {
   f_ = std::fopen(file.c_str(), "wb");
   if (!f_) throw Error(fmt::format("{}: cannot write: {}", file.string(), std::strerror(errno)));
   buf_.reserve(kCsvFlushBytes + 4096);
-  appendCsvHeader<N>(buf_);
 }
 
-template <int N>
-TrajectoryCsvWriter<N>::~TrajectoryCsvWriter() {
+BufferedCsvFile::~BufferedCsvFile() {
   if (f_) std::fclose(f_);
 }
 
-template <int N>
-void TrajectoryCsvWriter<N>::record(const StepRecord<N>& row) {
-  appendCsvRow<N>(buf_, row);
+void BufferedCsvFile::rowDone() {
   ++rows_;
   if (buf_.size() >= kCsvFlushBytes) flush();
 }
 
-template <int N>
-void TrajectoryCsvWriter<N>::flush() {
+void BufferedCsvFile::flush() {
   if (!f_) throw Error(fmt::format("{}: written after it was closed", file_.string()));
   const bool ok = std::fwrite(buf_.data(), 1, buf_.size(), f_) == buf_.size();
   bytes_ += buf_.size();
@@ -115,18 +86,32 @@ void TrajectoryCsvWriter<N>::flush() {
   if (!ok) throw Error(fmt::format("{}: write failed: {}", file_.string(), std::strerror(errno)));
 }
 
-template <int N>
-void TrajectoryCsvWriter<N>::close() {
+void BufferedCsvFile::close() {
   flush();
   const bool closed = std::fclose(f_) == 0;
   f_ = nullptr;
   if (!closed) throw Error(fmt::format("{}: write failed: {}", file_.string(), std::strerror(errno)));
 }
 
+template <int N>
+TrajectoryCsvWriter<N>::TrajectoryCsvWriter(const std::filesystem::path& file) : file_(file) {
+  appendCsvHeader<N>(file_.buffer());
+}
+
+template <int N>
+void TrajectoryCsvWriter<N>::record(const StepRecord<N>& row) {
+  appendCsvRow<N>(file_.buffer(), row);
+  file_.rowDone();
+}
+
 std::uint64_t expectedTrajectoryBytes(int dof, bool obstacles, long rows) {
   // Measured on the bundled scenarios: 189..226 bytes a row for planar2 and 277..309 for elbow3
   // without obstacles, 249..257 and 350..384 with them; the upper ends, rounded up.
-  const double per_row = dof == 2 ? (obstacles ? 280.0 : 230.0) : (obstacles ? 390.0 : 310.0);
+  // Arms from files (more joints): about 16 bytes a number, as elbow3's.
+  const double per_row =
+      dof == 2   ? (obstacles ? 280.0 : 230.0)
+      : dof == 3 ? (obstacles ? 390.0 : 310.0)
+                 : 16.0 * (7.0 + 3.0 * dof + (obstacles ? 4.0 : 0.0)) + 30.0;
   return static_cast<std::uint64_t>(per_row * static_cast<double>(std::max(rows, 0L)));
 }
 

@@ -18,8 +18,11 @@
 #include "impnav/io/interrupt.hpp"
 #include "impnav/io/outputs.hpp"
 #include "impnav/io/parse.hpp"
+#include "impnav/model/chain_kinematics.hpp"
+#include "impnav/model/chain_rnea.hpp"
 #include "impnav/model/dynamics.hpp"
 #include "impnav/model/model.hpp"
+#include "impnav/sim/chain_simulate.hpp"
 #include "impnav/sim/simulate.hpp"
 
 namespace impnav {
@@ -149,8 +152,17 @@ bool processAlive(long pid) {
   return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
 }
 
+// The streaming trajectory.csv writer of a scenario's arm.
 template <int N>
-RunOutcome runOne(const Scenario<N>& sc, const fs::path& out_root, const RunOptions& options) {
+TrajectoryCsvWriter<N> trajectoryWriter(const Scenario<N>&, const fs::path& file) {
+  return TrajectoryCsvWriter<N>(file);
+}
+ChainTrajectoryCsvWriter trajectoryWriter(const ChainScenario& sc, const fs::path& file) {
+  return ChainTrajectoryCsvWriter(file, sc.dof());
+}
+
+template <class Sc>
+RunOutcome runOne(const Sc& sc, const fs::path& out_root, const RunOptions& options) {
   const fs::path final_dir = out_root / sc.name;
   // Refused before anything is run or written.
   checkRunFolderReplaceable(final_dir, sc.name, options, sc.source);
@@ -175,7 +187,7 @@ RunOutcome runOne(const Scenario<N>& sc, const fs::path& out_root, const RunOpti
   {
     // Under a hidden name until it is complete, like every file the run writes.
     const fs::path partial = tmp_dir / ".trajectory.csv.part";
-    TrajectoryCsvWriter<N> csv(partial);
+    auto csv = trajectoryWriter(sc, partial);
     SimOptions so;
     so.progress = options.progress;
     so.stop = options.stop;
@@ -299,20 +311,52 @@ std::vector<std::string> removeStaleTemporaries(const fs::path& out_root) {
   return notes;
 }
 
+namespace {
+
+// The torques that hold the start pose against gravity, net of Coulomb friction, that exceed a
+// joint's limit: "joint 2 needs 95 N m, its limit is 87 N m".
+std::vector<std::string> shortOfGravity(const std::vector<double>& need,
+                                        const std::vector<double>& limit) {
+  std::vector<std::string> short_of;
+  for (std::size_t i = 0; i < need.size(); ++i)
+    if (need[i] > limit[i] * (1.0 + 1e-9))
+      short_of.push_back(fmt::format("joint {} needs {:.3g} N m, its limit is {:g} N m", i + 1,
+                                     need[i], limit[i]));
+  return short_of;
+}
+
+template <int N>
+std::vector<std::string> gravityShortfall(const Scenario<N>& sc) {
+  // Holding still at the start needs |G_i(q0)| of joint i; Coulomb friction helps by c_i.
+  const Vec<N> g = gravityTorque(buildModel(sc.arm), sc.start_q);
+  std::vector<double> need, limit;
+  for (int i = 0; i < N; ++i) {
+    need.push_back(std::abs(g[i]) - sc.arm.coulomb[i]);
+    limit.push_back(sc.arm.tau_max[i]);
+  }
+  return shortOfGravity(need, limit);
+}
+
+std::vector<std::string> gravityShortfall(const ChainScenario& sc) {
+  const Chain& chain = *sc.chain;
+  ChainData d = makeChainData(chain);
+  chainKinematics(chain, d, sc.start_q);
+  chainBias(chain, d, ChainVec::Zero(chain.dof));  // G(q0)
+  std::vector<double> need, limit;
+  for (int i = 0; i < chain.dof; ++i) {
+    need.push_back(std::abs(d.bias[i]) - chain.joints[i].coulomb);
+    limit.push_back(chain.joints[i].effort_limit);
+  }
+  return shortOfGravity(need, limit);
+}
+
+}  // namespace
+
 std::vector<std::string> scenarioWarnings(const AnyScenario& scenario) {
   return std::visit(
       [](const auto& sc) {
-        constexpr int n = std::decay_t<decltype(sc.start_q)>::RowsAtCompileTime;
         std::vector<std::string> out;
-        // Holding still at the start needs |G_i(q0)| of joint i; Coulomb friction helps by c_i.
-        const Vec<n> g = gravityTorque(buildModel(sc.arm), sc.start_q);
-        std::vector<std::string> short_of;
-        for (int i = 0; i < n; ++i) {
-          const double need = std::abs(g[i]) - sc.arm.coulomb[i];
-          if (need > sc.arm.tau_max[i] * (1.0 + 1e-9))
-            short_of.push_back(fmt::format("joint {} needs {:.3g} N m, its limit is {:g} N m",
-                                           i + 1, need, sc.arm.tau_max[i]));
-        }
+        const std::vector<std::string> short_of = gravityShortfall(sc);
         if (!short_of.empty())
           out.push_back(fmt::format(
               "robot.torque_limits cannot hold the start pose against gravity ({}): the arm "

@@ -26,27 +26,80 @@ bool safeName(const std::string& name) {
   });
 }
 
+}  // namespace
+
+namespace scenario_io {
+
+void parseNaming(const Reader& r, const Map& top, const std::string& origin, std::string& name,
+                 std::string& description) {
+  if (auto v = top.get("name")) {
+    name = r.text(*v);
+    if (!safeName(name))
+      r.fail(*v, fmt::format("\"{}\" is not a safe folder name: it must be 1 to {} bytes of "
+                             "UTF-8 (this one is {}; letters beyond ASCII take 2 to 4), without "
+                             "'/', '\\' or control characters, and not \".\" or \"..\"",
+                             printableExcerpt(name), kMaxNameLength, name.size()));
+  } else {
+    name = std::filesystem::path(origin).stem().string();
+    if (!safeName(name))
+      r.fail(top.self().mark, "name", "name",
+             fmt::format("the default (the file's stem, \"{}\") is not a safe folder name; set "
+                         "name", printableExcerpt(name)));
+  }
+  if (auto v = top.get("description")) description = r.text(*v);
+}
+
+void parseSimulation(const Reader& r, const Map& top, double& dt, double& duration,
+                     Integrator& integrator, int& record_every) {
+  std::optional<Value> dt_value;
+  if (auto v = top.get("simulation")) {
+    const Map m(r, *v, {"dt", "duration", "integrator", "record_every"});
+    if (auto x = m.get("dt")) {
+      dt = r.number(*x, Domain::positive);
+      dt_value = x;
+    }
+    if (auto x = m.get("duration")) duration = r.number(*x, Domain::positive);
+    if (auto x = m.get("integrator"))
+      integrator = *parseIntegrator(r.choice(*x, {"euler", "semi_implicit", "rk4"}));
+    if (auto x = m.get("record_every"))
+      record_every = r.integer(*x, 1, kMaxRecordEvery);
+    const Value where = dt_value ? *dt_value : m.self();
+    const std::string path = dt_value ? where.path : "simulation.dt";
+    if (dt > duration)
+      r.fail(where.mark, path, path,
+             fmt::format("dt = {:g} s is larger than the duration {:g} s", dt, duration));
+    if (duration / dt > kMaxSteps)
+      r.fail(where.mark, path, path,
+             fmt::format("duration / dt = {:.3g} steps is more than the {:g} allowed (the run "
+                         "would exhaust memory and time); raise dt or shorten the duration",
+                         duration / dt, kMaxSteps));
+  }
+}
+
+void parseSuccess(const Reader& r, const Map& top, double& tolerance, double* rotation_tolerance) {
+  if (auto v = top.get("success")) {
+    const Map m(r, *v, {"tolerance", "rotation_tolerance"});
+    if (auto x = m.get("tolerance")) tolerance = r.number(*x, Domain::positive);
+    if (auto x = m.get("rotation_tolerance")) {
+      if (!rotation_tolerance)
+        r.fail(*x, "only for arms from files (robot.model panda | ur5e, or robot.file) with an "
+                   "orientation target");
+      *rotation_tolerance = r.number(*x, Domain::positive);
+    }
+  }
+}
+
+}  // namespace scenario_io
+
+namespace {
+
 template <int N>
 Scenario<N> buildScenario(const Reader& r, const Map& top, const Map& robot,
                           const std::string& model_name, const std::string& origin) {
   Scenario<N> s;
   s.source = origin;
 
-  if (auto v = top.get("name")) {
-    s.name = r.text(*v);
-    if (!safeName(s.name))
-      r.fail(*v, fmt::format("\"{}\" is not a safe folder name: it must be 1 to {} bytes of "
-                             "UTF-8 (this one is {}; letters beyond ASCII take 2 to 4), without "
-                             "'/', '\\' or control characters, and not \".\" or \"..\"",
-                             printableExcerpt(s.name), kMaxNameLength, s.name.size()));
-  } else {
-    s.name = std::filesystem::path(origin).stem().string();
-    if (!safeName(s.name))
-      r.fail(top.self().mark, "name", "name",
-             fmt::format("the default (the file's stem, \"{}\") is not a safe folder name; set "
-                         "name", printableExcerpt(s.name)));
-  }
-  if (auto v = top.get("description")) s.description = r.text(*v);
+  parseNaming(r, top, origin, s.name, s.description);
 
   s.arm = parseRobot<N>(r, robot, model_name);
   if (auto v = robot.get("joint_stops")) s.joint_stops = r.boolean(*v);
@@ -66,34 +119,8 @@ Scenario<N> buildScenario(const Reader& r, const Map& top, const Map& robot,
     s.controller = parseController(r, c);
   }
 
-  std::optional<Value> dt_value;
-  if (auto v = top.get("simulation")) {
-    const Map m(r, *v, {"dt", "duration", "integrator", "record_every"});
-    if (auto x = m.get("dt")) {
-      s.dt = r.number(*x, Domain::positive);
-      dt_value = x;
-    }
-    if (auto x = m.get("duration")) s.duration = r.number(*x, Domain::positive);
-    if (auto x = m.get("integrator"))
-      s.integrator = *parseIntegrator(r.choice(*x, {"euler", "semi_implicit", "rk4"}));
-    if (auto x = m.get("record_every"))
-      s.record_every = r.integer(*x, 1, kMaxRecordEvery);
-    const Value where = dt_value ? *dt_value : m.self();
-    const std::string path = dt_value ? where.path : "simulation.dt";
-    if (s.dt > s.duration)
-      r.fail(where.mark, path, path,
-             fmt::format("dt = {:g} s is larger than the duration {:g} s", s.dt, s.duration));
-    if (s.duration / s.dt > kMaxSteps)
-      r.fail(where.mark, path, path,
-             fmt::format("duration / dt = {:.3g} steps is more than the {:g} allowed (the run "
-                         "would exhaust memory and time); raise dt or shorten the duration",
-                         s.duration / s.dt, kMaxSteps));
-  }
-
-  if (auto v = top.get("success")) {
-    const Map m(r, *v, {"tolerance"});
-    if (auto x = m.get("tolerance")) s.tolerance = r.number(*x, Domain::positive);
-  }
+  parseSimulation(r, top, s.dt, s.duration, s.integrator, s.record_every);
+  parseSuccess(r, top, s.tolerance, nullptr);
 
   const Value start = top.require("start", fmt::format("the tool point (a list of {} numbers) or "
                                                        "{{joints: [...]}}", N));
@@ -113,12 +140,24 @@ AnyScenario parse(const std::string& yaml_text, const std::string& origin) {
   const Map top(r, r.root(root),
                 {"name", "description", "robot", "start", "target", "obstacles", "controller",
                  "simulation", "success"});
-  const Value robot_value = top.require("robot", "a mapping with model: elbow3 | planar2");
+  const Value robot_value =
+      top.require("robot", "a mapping with model: elbow3 | planar2 | panda | ur5e, or file: PATH");
   const Map robot(r, robot_value,
                   {"model", "base_height", "links", "gravity", "payload", "friction",
-                   "joint_limits", "torque_limits", "joint_stops"});
+                   "joint_limits", "torque_limits", "joint_stops", "file", "tool", "home"});
+  if (auto file = robot.get("file")) {
+    if (auto m = robot.get("model"))
+      r.fail(*m, "give either robot.model or robot.file, not both");
+    return buildChainScenario(r, top, robot, origin);
+  }
   const std::string model =
-      r.choice(robot.require("model", "elbow3 | planar2"), {"elbow3", "planar2"});
+      r.choice(robot.require("model", "elbow3 | planar2 | panda | ur5e, or robot.file: PATH"),
+               {"elbow3", "planar2", "panda", "ur5e"});
+  if (model == "panda" || model == "ur5e") return buildChainScenario(r, top, robot, origin);
+  for (std::string_view key : {"tool", "home"})
+    if (auto v = robot.get(key))
+      r.fail(*v, fmt::format("only for arms from files (robot.model panda | ur5e, or "
+                             "robot.file); {} is a built-in arm", model));
   if (model == "elbow3") return buildScenario<3>(r, top, robot, model, origin);
   return buildScenario<2>(r, top, robot, model, origin);
 }

@@ -76,9 +76,12 @@ void parseStart(const Reader& r, const Value& v, const Model<N>& model, Scenario
 
 // `target`; returns the Value of the target's position and of its motion block (if any), for
 // messages.
+// With `orientation` not null the target may have an `orientation` key (arms from files): its
+// Value is stored there.
 template <int N>
 std::pair<Value, std::optional<Value>> parseTarget(const Reader& r, const Value& v,
-                                                   const std::string& robot, Target<N>& t);
+                                                   const std::string& robot, Target<N>& t,
+                                                   std::optional<Value>* orientation = nullptr);
 
 // `obstacles`: a list of {center, radius}.
 template <int N>
@@ -92,5 +95,20 @@ void checkScene(const Reader& r, const Model<N>& model, const Scenario<N>& s, co
 
 // `controller`.
 ControllerParams parseController(const Reader& r, const Map& c);
+
+// `name` (default: the file's stem, which must be a safe folder name) and `description`.
+void parseNaming(const Reader& r, const Map& top, const std::string& origin, std::string& name,
+                 std::string& description);
+// `simulation`: dt, duration, integrator, record_every (and their checks together).
+void parseSimulation(const Reader& r, const Map& top, double& dt, double& duration,
+                     Integrator& integrator, int& record_every);
+// `success`: tolerance; rotation_tolerance only where `rotation_tolerance` is not null (arms
+// from files).
+void parseSuccess(const Reader& r, const Map& top, double& tolerance, double* rotation_tolerance);
+
+// A scenario of an arm from a file (robot.model panda | ur5e, or robot.file): the whole of it,
+// scenario_chain.cpp.
+ChainScenario buildChainScenario(const Reader& r, const Map& top, const Map& robot,
+                                 const std::string& origin);
 
 }  // namespace impnav::scenario_io

@@ -34,7 +34,8 @@ void parseStart(const Reader& r, const Value& v, const Model<N>& model, Scenario
 // Returns the Value of the target's position and of its motion block (if any), for messages.
 template <int N>
 std::pair<Value, std::optional<Value>> parseTarget(const Reader& r, const Value& v,
-                                                   const std::string& robot, Target<N>& t) {
+                                                   const std::string& robot, Target<N>& t,
+                                                   std::optional<Value>* orientation) {
   if (v.node.IsSequence()) {
     t.motion = TargetMotion::fixed;
     t.position = vector<N>(r, v, robot, "numbers (the target point, m)");
@@ -43,7 +44,9 @@ std::pair<Value, std::optional<Value>> parseTarget(const Reader& r, const Value&
   if (!v.node.IsMap())
     r.fail(v, fmt::format("expected the target point (a list of {} numbers) or "
                           "{{position: [...], motion: {{...}}}}, got {}", N, describe(v.node)));
-  const Map target(r, v, {"position", "motion"});
+  const Map target(r, v, orientation ? std::vector<std::string_view>{"position", "motion", "orientation"}
+                                     : std::vector<std::string_view>{"position", "motion"});
+  if (orientation) *orientation = target.get("orientation");
   const Value position = target.require("position", fmt::format("a list of {} numbers (m)", N));
   t.position = vector<N>(r, position, robot, "numbers (the target point, m)");
   const std::optional<Value> mv = target.get("motion");
@@ -160,9 +163,11 @@ void checkScene(const Reader& r, const Model<N>& model, const Scenario<N>& s, co
 template void parseStart<2>(const Reader&, const Value&, const Model<2>&, Scenario<2>&);
 template void parseStart<3>(const Reader&, const Value&, const Model<3>&, Scenario<3>&);
 template std::pair<Value, std::optional<Value>> parseTarget<2>(const Reader&, const Value&,
-                                                               const std::string&, Target<2>&);
+                                                               const std::string&, Target<2>&,
+                                                               std::optional<Value>*);
 template std::pair<Value, std::optional<Value>> parseTarget<3>(const Reader&, const Value&,
-                                                               const std::string&, Target<3>&);
+                                                               const std::string&, Target<3>&,
+                                                               std::optional<Value>*);
 template std::vector<Obstacle<2>> parseObstacles<2>(const Reader&, const Value&, const std::string&);
 template std::vector<Obstacle<3>> parseObstacles<3>(const Reader&, const Value&, const std::string&);
 template void checkScene<2>(const Reader&, const Model<2>&, const Scenario<2>&, const Value&,

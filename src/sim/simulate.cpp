@@ -9,56 +9,12 @@
 #include "impnav/control/controller.hpp"
 #include "impnav/model/arm_terms.hpp"
 #include "impnav/sim/integrators.hpp"
+#include "loop_checks.hpp"
 
 namespace impnav {
 namespace {
 
-template <int N>
-double segmentDistance(const Vec<N>& p, const Vec<N>& a, const Vec<N>& b) {
-  const Vec<N> d = b - a;
-  const double dd = d.squaredNorm();
-  const double s = dd > 0.0 ? std::clamp((p - a).dot(d) / dd, 0.0, 1.0) : 0.0;
-  return (a + s * d - p).norm();
-}
-
-// Beyond this a moving target, not the step size, is named as the likely cause of a blow-up
-// [m/s]: five times the fastest tool motion of any bundled scenario (2 m/s, the falling arm of
-// fig5_0_7); no arm of about a metre's reach follows a target that fast.
-constexpr double kFollowableTargetSpeed = 10.0;
-constexpr const char* kDefaultHint = "dt too large for the gains?";
-
-// The likely cause of a blow-up, for its reason.
-template <int N>
-std::string blowUpHint(const Scenario<N>& sc) {
-  double speed = 0.0;
-  std::string how;
-  if (sc.target.motion == TargetMotion::circle) {
-    speed = sc.target.radius * std::abs(sc.target.omega);
-    how = fmt::format("radius {:g} m x omega {:g} rad/s", sc.target.radius, sc.target.omega);
-  } else if (sc.target.motion == TargetMotion::line) {
-    speed = sc.target.velocity.norm();
-    how = "the norm of its velocity";
-  }
-  if (speed > kFollowableTargetSpeed)
-    return fmt::format("the target moves at {:.3g} m/s ({}), far faster than the arm can follow "
-                       "(more than {:g} m/s): slow the target down",
-                       speed, how, kFollowableTargetSpeed);
-  return kDefaultHint;
-}
-
-template <int N>
-std::optional<std::string> stateFault(const PlantState<N>& s, const std::string& hint) {
-  if (!s.q.allFinite() || !s.qd.allFinite())
-    return hint == kDefaultHint ? std::string("the state is no longer finite")
-                                : fmt::format("the state is no longer finite ({})", hint);
-  for (int i = 0; i < N; ++i) {
-    if (std::abs(s.qd[i]) > kMaxJointRate)
-      return fmt::format(
-          "joint rate |qd{}| = {:.3g} rad/s exceeds {:g} rad/s: the integration is unstable ({})",
-          i + 1, std::abs(s.qd[i]), kMaxJointRate, hint);
-  }
-  return std::nullopt;
-}
+using namespace sim_detail;  // NOLINT: the checks both loops share
 
 // Keeps the rows in memory: the in-memory simulate().
 template <int N>
@@ -70,8 +26,6 @@ class VectorSink final : public TrajectorySink<N> {
  private:
   std::vector<StepRecord<N>>& rows_;
 };
-
-long stepCount(double duration, double dt) { return std::max(1L, std::lround(duration / dt)); }
 
 }  // namespace
 
@@ -130,7 +84,7 @@ RunMetrics simulate(const Scenario<N>& sc, TrajectorySink<N>& sink, const SimOpt
   double inside_since = 0.0;
   Vec<N> x_prev = start_x;
   const long progress_every = std::max(1L, n_steps / 200);
-  const std::string hint = blowUpHint(sc);
+  const std::string hint = blowUpHint(sc.target);
 
   for (long k = 0; k <= n_steps; ++k) {
     const double t = static_cast<double>(k) * sc.dt;
@@ -204,7 +158,7 @@ RunMetrics simulate(const Scenario<N>& sc, TrajectorySink<N>& sink, const SimOpt
     const Vec<N> qdd0 = accelerationFromTerms(plant, terms, state.qd, tau);
     integrateFrom(plant, state, tau, qdd0, sc.dt, sc.integrator);
     m.steps = k + 1;
-    if (auto fault = stateFault(state, hint)) {
+    if (auto fault = stateFault(state.q, state.qd, hint)) {
       m.status = 3;
       m.error = RunError{k + 1, static_cast<double>(k + 1) * sc.dt, *fault};
       break;

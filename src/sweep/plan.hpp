@@ -18,6 +18,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "impnav/core/error.hpp"
 #include "impnav/io/scenario.hpp"
 #include "impnav/sweep/sweep.hpp"
 #include "key_path.hpp"
@@ -34,15 +35,15 @@ struct ScenarioDof<Scenario<N>> {
 };
 
 // The one place that turns a scenario of either arm into its number of joints: calls
-// `f(scenario, std::integral_constant<int, N>{})`.
+// `f(scenario, std::integral_constant<int, N>{})`. An arm from a file is refused (impnav::Error):
+// sweeps do not take those yet.
 template <class F>
 decltype(auto) visitScenario(const AnyScenario& s, F&& f) {
-  return std::visit(
-      [&](const auto& x) -> decltype(auto) {
-        constexpr int N = ScenarioDof<std::decay_t<decltype(x)>>::value;
-        return f(x, std::integral_constant<int, N>{});
-      },
-      s);
+  if (const auto* c = std::get_if<ChainScenario>(&s))
+    throw Error(fmt::format("{}: robot: a sweep over an arm from a file ({}) is not supported yet",
+                            c->source, c->robot));
+  if (const auto* s2 = std::get_if<Scenario<2>>(&s)) return f(*s2, std::integral_constant<int, 2>{});
+  return f(std::get<Scenario<3>>(s), std::integral_constant<int, 3>{});
 }
 
 // Which arm a scenario runs (a sweep runs one).

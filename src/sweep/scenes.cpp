@@ -297,7 +297,8 @@ double defaultSceneMargin(const YAML::Node& base, const Sweep::Impl& p) {
     mergeInto(trial, o);
     const AnyScenario sc = parseScenario(dumpYaml(trial), p.origin);
     std::visit([&](const auto& x) {
-      if (x.controller.repulsion.enabled) range = std::max(range, x.controller.repulsion.range);
+      if constexpr (!std::is_same_v<std::decay_t<decltype(x)>, ChainScenario>)
+        if (x.controller.repulsion.enabled) range = std::max(range, x.controller.repulsion.range);
       tolerance = std::max(tolerance, x.tolerance);
     }, sc);
   }

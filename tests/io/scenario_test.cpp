@@ -16,6 +16,7 @@
 
 #include "impnav/core/error.hpp"
 #include "impnav/io/scenario.hpp"
+#include "impnav/model/chain_kinematics.hpp"
 #include "impnav/model/inverse_kinematics.hpp"
 #include "impnav/model/kinematics.hpp"
 
@@ -120,9 +121,19 @@ TEST(ScenarioLoad, EveryExampleFileLoads) {
             EXPECT_EQ(s.name, f.stem().string());
           }
           // A loaded scenario can start: start_x and start_q agree.
-          const auto model = buildModel(s.arm);
-          EXPECT_LT((toolPosition(model, s.start_q) - s.start_x).norm(), 1e-9);
-          EXPECT_TRUE(withinJointLimits(model, s.start_q, 1e-9));
+          if constexpr (std::is_same_v<std::decay_t<decltype(s)>, ChainScenario>) {
+            ChainData d = makeChainData(*s.chain);
+            chainKinematics(*s.chain, d, s.start_q);
+            EXPECT_LT((d.tool_p - s.start_x).norm(), 1e-9);
+            for (int i = 0; i < s.dof(); ++i) {
+              EXPECT_GE(s.start_q[i], s.chain->joints[i].q_min);
+              EXPECT_LE(s.start_q[i], s.chain->joints[i].q_max);
+            }
+          } else {
+            const auto model = buildModel(s.arm);
+            EXPECT_LT((toolPosition(model, s.start_q) - s.start_x).norm(), 1e-9);
+            EXPECT_TRUE(withinJointLimits(model, s.start_q, 1e-9));
+          }
         },
         any);
   }
@@ -399,7 +410,8 @@ std::vector<ErrorCase> errorCases() {
       {"MissingModel", "robot: {payload: 1}\nstart: [0.3, 0.2]\ntarget: [0.5, 0.1]\n",
        "robot.model", "missing; expected elbow3 \\| planar2", 1},
       {"BadModel", "robot: {model: elbow4}\n", "robot.model",
-       "must be one of elbow3 \\| planar2, got \"elbow4\" \\(did you mean 'elbow3'\\?\\)", 1},
+       "must be one of elbow3 \\| planar2 \\| panda \\| ur5e, got \"elbow4\" \\(did you mean "
+       "'elbow3'\\?\\)", 1},
       {"RobotAsAString", "robot: elbow3\n", "robot", "expected a mapping with the keys model", 1},
       {"MissingStart", "robot: {model: planar2}\ntarget: [0.2, 0.35]\n", "start", "missing", 0},
       {"MissingTarget", "robot: {model: planar2}\nstart: [0.45, 0.1]\n", "target", "missing", 0},

@@ -19,6 +19,8 @@ TEST(Sweep, ARunOfABaseFileIsThatFilesScenario) {
   int checked = 0;
   for (const auto& e : fs::directory_iterator(examples)) {
     if (e.path().extension() != ".yaml") continue;
+    // Arms from files: sweeps do not take them yet.
+    if (std::holds_alternative<ChainScenario>(loadScenario(e.path()))) continue;
     const Sweep s = Sweep::parse("base: " + e.path().string() + "\n", "roundtrip.yaml");
     const std::string text = s.scenarioYaml(0);
     const AnyScenario a = loadScenario(e.path());
@@ -26,6 +28,7 @@ TEST(Sweep, ARunOfABaseFileIsThatFilesScenario) {
     ASSERT_EQ(a.index(), b.index()) << e.path();
     std::visit([&](const auto& x) {
       using S = std::decay_t<decltype(x)>;
+      if constexpr (!std::is_same_v<S, ChainScenario>) {
       const S& y = std::get<S>(b);
       EXPECT_EQ(x.description, y.description) << e.path() << "\n" << text;
       EXPECT_EQ(x.start_q, y.start_q) << e.path();
@@ -49,6 +52,7 @@ TEST(Sweep, ARunOfABaseFileIsThatFilesScenario) {
       EXPECT_EQ(x.integrator, y.integrator) << e.path();
       EXPECT_EQ(x.record_every, y.record_every) << e.path();
       EXPECT_EQ(x.tolerance, y.tolerance) << e.path();
+      }
     }, a);
     ++checked;
   }

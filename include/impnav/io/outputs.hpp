@@ -11,6 +11,7 @@
 
 #include "impnav/io/atomic_file.hpp"  // writeFileAtomically, for the writers of these files
 #include "impnav/io/scenario.hpp"
+#include "impnav/sim/chain_simulate.hpp"
 #include "impnav/sim/simulate.hpp"
 
 namespace impnav {
@@ -25,19 +26,18 @@ nlohmann::ordered_json summaryJson(const Scenario<N>& scenario, const SimResult<
 template <int N>
 nlohmann::ordered_json summaryJson(const Scenario<N>& scenario, const RunMetrics& metrics);
 
-// trajectory.csv written while the run goes on (a TrajectorySink for simulate()): the header at
-// once, then the rows through a 1 MiB buffer, so memory stays bounded whatever the run's length.
-// The bytes are those of trajectoryCsv(). Throws impnav::Error when the file cannot be written.
-template <int N>
-class TrajectoryCsvWriter final : public TrajectorySink<N> {
+// A CSV file written through a 1 MiB buffer (the trajectory writers below). Throws impnav::Error
+// when the file cannot be written.
+class BufferedCsvFile {
  public:
-  explicit TrajectoryCsvWriter(const std::filesystem::path& file);
-  ~TrajectoryCsvWriter() override;  // closes the file (without reporting errors: call close())
-  TrajectoryCsvWriter(const TrajectoryCsvWriter&) = delete;
-  TrajectoryCsvWriter& operator=(const TrajectoryCsvWriter&) = delete;
+  explicit BufferedCsvFile(const std::filesystem::path& file);
+  ~BufferedCsvFile();  // closes the file (without reporting errors: call close())
+  BufferedCsvFile(const BufferedCsvFile&) = delete;
+  BufferedCsvFile& operator=(const BufferedCsvFile&) = delete;
 
-  void record(const StepRecord<N>& row) override;
-  void close();  // writes what is buffered and closes; throws impnav::Error on a failed write
+  fmt::memory_buffer& buffer() { return buf_; }  // append the header or a row here
+  void rowDone();   // counts a row; writes the buffer out when it is full
+  void close();     // writes what is buffered and closes; throws impnav::Error on a failed write
   long rows() const { return rows_; }
   std::uint64_t bytesWritten() const { return bytes_; }  // so far, to the file [bytes]
 
@@ -48,6 +48,42 @@ class TrajectoryCsvWriter final : public TrajectorySink<N> {
   fmt::memory_buffer buf_;
   long rows_ = 0;
   std::uint64_t bytes_ = 0;
+};
+
+// trajectory.csv written while the run goes on (a TrajectorySink for simulate()): the header at
+// once, then the rows through a 1 MiB buffer, so memory stays bounded whatever the run's length.
+// The bytes are those of trajectoryCsv(). Throws impnav::Error when the file cannot be written.
+template <int N>
+class TrajectoryCsvWriter final : public TrajectorySink<N> {
+ public:
+  explicit TrajectoryCsvWriter(const std::filesystem::path& file);
+  void record(const StepRecord<N>& row) override;
+  void close() { file_.close(); }
+  long rows() const { return file_.rows(); }
+  std::uint64_t bytesWritten() const { return file_.bytesWritten(); }
+
+ private:
+  BufferedCsvFile file_;
+};
+
+// The same files for an arm from a file (src/io/chain_outputs.cpp): the columns of a 3-D arm
+// with n joints (t, x, y, z, target_x..z, q1..qn, qd1..qdn, tau1..taun, clearance, mode,
+// sensed_x..z, flags); summary.json with `dof` = n, `robot_file` and `tool`.
+std::string trajectoryCsv(const ChainSimResult& result);
+nlohmann::ordered_json summaryJson(const ChainScenario& scenario, const RunMetrics& metrics);
+nlohmann::ordered_json summaryJson(const ChainScenario& scenario, const ChainSimResult& result);
+
+class ChainTrajectoryCsvWriter final : public ChainTrajectorySink {
+ public:
+  ChainTrajectoryCsvWriter(const std::filesystem::path& file, int dof);
+  void record(const ChainStepRecord& row) override;
+  void close() { file_.close(); }
+  long rows() const { return file_.rows(); }
+  std::uint64_t bytesWritten() const { return file_.bytesWritten(); }
+
+ private:
+  BufferedCsvFile file_;
+  int dof_;
 };
 
 // About how many bytes trajectory.csv of `rows` rows takes (an upper estimate) [bytes].

@@ -13,6 +13,7 @@
 #include "impnav/core/types.hpp"
 #include "impnav/geometry/sphere.hpp"
 #include "impnav/model/parameters.hpp"
+#include "impnav/sim/chain_scenario.hpp"
 #include "impnav/sim/integrators.hpp"
 
 namespace impnav {
@@ -43,6 +44,18 @@ struct Scenario {
   double tolerance = 0.002;         // `success.tolerance` [m]
 };
 
-using AnyScenario = std::variant<Scenario<2>, Scenario<3>>;
+// The thesis arms (planar2, elbow3) and an arm from a file (sim/chain_scenario.hpp).
+using AnyScenario = std::variant<Scenario<2>, Scenario<3>, ChainScenario>;
+
+// The number of joints of the scenario's arm.
+inline int scenarioDof(const AnyScenario& s) {
+  if (const auto* c = std::get_if<ChainScenario>(&s)) return c->dof();
+  return std::holds_alternative<Scenario<2>>(s) ? 2 : 3;
+}
+
+// The scenario's name (its run folder).
+inline const std::string& scenarioName(const AnyScenario& s) {
+  return std::visit([](const auto& x) -> const std::string& { return x.name; }, s);
+}
 
 }  // namespace impnav

@@ -1,0 +1,83 @@
+// The closed loop of an arm from a file (sim/chain_scenario.hpp): sense → chain impedance
+// (control/chain_impedance.hpp) → actuators (clipped to the joints' effort limits) → chain forward
+// dynamics (the true model, model/chain_forward_dynamics.hpp) → integrate → joint stops → check.
+//
+// The same loop as the thesis arms' (sim/simulate.hpp): the same integrators, the same joint
+// stops, the same metrics (RunMetrics), the same blow-up handling (a state that stops being finite,
+// or a joint rate beyond kMaxJointRate, ends the run with status 3 and a reason; a non-finite
+// torque is replaced by 0 and flagged `clamped`; nothing non-finite is recorded), the same
+// streaming sink and stop / progress options. The controller's model is the plant's: its mass
+// matrix factor and bias at the step's state give the plant's acceleration (one dynamics
+// evaluation a step; rk4 adds three).
+//
+// A step (chainControl + chainAdvance on a ChainLoop made once) allocates nothing.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "impnav/control/chain_impedance.hpp"
+#include "impnav/control/navigation.hpp"
+#include "impnav/sim/chain_scenario.hpp"
+#include "impnav/sim/simulate.hpp"
+
+namespace impnav {
+
+struct ChainStepRecord {
+  double t = 0.0;                       // [s]
+  Vec3 x = Vec3::Zero();                // tool point [m]
+  Vec3 target = Vec3::Zero();           // target point [m]
+  ChainVec q, qd, tau;                  // joints [rad], rates [rad/s], applied τ [N m] (n each)
+  bool has_obstacles = false;
+  double clearance = 0.0;               // tool point to the nearest sphere surface [m]
+  Vec3 sensed = Vec3::Zero();           // that closest surface point [m] (when has_obstacles)
+  ControlMode mode = ControlMode::impedance;
+  std::uint32_t flags = 0;              // StepFlag bits
+};
+
+class ChainTrajectorySink {
+ public:
+  virtual ~ChainTrajectorySink() = default;
+  virtual void record(const ChainStepRecord& row) = 0;
+};
+
+struct ChainSimResult {
+  std::vector<ChainStepRecord> records;
+  RunMetrics metrics;
+};
+
+// The loop's workspace, sized once for the scenario's chain.
+struct ChainLoop {
+  ChainImpedanceData control;   // the controller's workspace (its model data: M, bias at q, q̇)
+  ChainData plant;              // the plant's own evaluations (rk4, partial compensation)
+  ChainTarget target;           // x_d, ẋ_d, ẍ_d at the step's time
+  ChainVec q, qd;               // state [rad], [rad/s]
+  ChainVec commanded, tau;      // the controller's torque before / after the actuators' clip [N m]
+  ChainVec qdd;                 // plant acceleration at the start of the step [rad/s^2]
+  ChainVec q0, v0, a2, a3, a4, qt, vt;  // rk4 stages
+};
+
+ChainLoop makeChainLoop(const ChainScenario& scenario);
+
+// The control part of a step at time t and the state (loop.q, loop.qd): loop.commanded, loop.tau
+// and the record (everything but t's bookkeeping of the caller). Allocates nothing.
+void chainControl(const ChainScenario& scenario, ChainLoop& loop, double t, ChainStepRecord& out);
+
+// Advances (loop.q, loop.qd) by the scenario's dt with loop.tau held (after chainControl at that
+// state). Allocates nothing.
+void chainAdvance(const ChainScenario& scenario, ChainLoop& loop);
+
+// Runs the scenario, streaming each recorded row to `sink` (the first step, every
+// record_every-th, the last, and a failing step).
+RunMetrics simulate(const ChainScenario& scenario, ChainTrajectorySink& sink,
+                    const SimOptions& options = {});
+
+// Runs the scenario keeping every recorded row in memory (library users, tests).
+ChainSimResult simulate(const ChainScenario& scenario,
+                        const std::function<void(double)>& progress = {});
+
+// The number of rows a run records when it reaches its end (header not counted).
+long recordedRows(const ChainScenario& scenario);
+
+}  // namespace impnav

@@ -1,0 +1,176 @@
+// trajectory.csv and summary.json of an arm from a file (io/outputs.hpp): the columns and fields
+// of the thesis' 3-D arm, with n joints.
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "impnav/control/flags.hpp"
+#include "impnav/io/outputs.hpp"
+#include "output_parts.hpp"
+
+namespace impnav {
+namespace {
+
+using namespace output_detail;  // NOLINT: shared with outputs.cpp
+
+constexpr const char* kAxis[3] = {"x", "y", "z"};
+
+void appendHeader(fmt::memory_buffer& buf, int n) {
+  auto out = std::back_inserter(buf);
+  fmt::format_to(out, "t");
+  for (const char* a : kAxis) fmt::format_to(out, ",{}", a);
+  for (const char* a : kAxis) fmt::format_to(out, ",target_{}", a);
+  for (const char* col : {"q", "qd", "tau"})
+    for (int i = 0; i < n; ++i) fmt::format_to(out, ",{}{}", col, i + 1);
+  fmt::format_to(out, ",clearance,mode");
+  for (const char* a : kAxis) fmt::format_to(out, ",sensed_{}", a);
+  fmt::format_to(out, ",flags\n");
+}
+
+void appendRow(fmt::memory_buffer& buf, const ChainStepRecord& r, int n) {
+  auto out = std::back_inserter(buf);
+  fmt::format_to(out, "{}", r.t);
+  for (int i = 0; i < 3; ++i) fmt::format_to(out, ",{}", r.x[i]);
+  for (int i = 0; i < 3; ++i) fmt::format_to(out, ",{}", r.target[i]);
+  for (const ChainVec* v : {&r.q, &r.qd, &r.tau})
+    for (int i = 0; i < n; ++i) fmt::format_to(out, ",{}", (*v)[i]);
+  if (r.has_obstacles)
+    fmt::format_to(out, ",{}", r.clearance);
+  else
+    fmt::format_to(out, ",");
+  fmt::format_to(out, ",{}", toString(r.mode));
+  for (int i = 0; i < 3; ++i) {
+    if (r.has_obstacles)
+      fmt::format_to(out, ",{}", r.sensed[i]);
+    else
+      fmt::format_to(out, ",");
+  }
+  fmt::format_to(out, ",{}\n", flagsText(r.flags));
+}
+
+nlohmann::ordered_json chainVecJson(const ChainVec& v) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (int i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+
+nlohmann::ordered_json finiteOrNull(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+
+}  // namespace
+
+std::string trajectoryCsv(const ChainSimResult& result) {
+  fmt::memory_buffer buf;
+  const int n = result.records.empty() ? 0 : static_cast<int>(result.records.front().q.size());
+  appendHeader(buf, n);
+  for (const ChainStepRecord& r : result.records) appendRow(buf, r, n);
+  return fmt::to_string(buf);
+}
+
+ChainTrajectoryCsvWriter::ChainTrajectoryCsvWriter(const std::filesystem::path& file, int dof)
+    : file_(file), dof_(dof) {
+  appendHeader(file_.buffer(), dof_);
+}
+
+void ChainTrajectoryCsvWriter::record(const ChainStepRecord& row) {
+  appendRow(file_.buffer(), row, dof_);
+  file_.rowDone();
+}
+
+nlohmann::ordered_json summaryJson(const ChainScenario& sc, const ChainSimResult& result) {
+  return summaryJson(sc, result.metrics);
+}
+
+nlohmann::ordered_json summaryJson(const ChainScenario& sc, const RunMetrics& m) {
+  const Chain& chain = *sc.chain;
+  const int n = chain.dof;
+  nlohmann::ordered_json j;
+  j["scenario"] = sc.name;
+  j["robot"] = sc.robot;
+  j["reached"] = m.reached;
+  j["time_to_reach"] = optJson(m.time_to_reach);
+  j["final_error"] = m.final_error;
+  j["min_clearance"] = optJson(m.min_clearance);
+  j["max_abs_torque"] = m.max_abs_torque;
+  j["torque_limit_exceeded"] = m.torque_limit_exceeded;
+  j["max_path_deviation"] = optJson(m.max_path_deviation);
+  j["path_length"] = m.path_length;
+  j["max_joint_limit_excursion"] = m.max_joint_limit_excursion;
+  j["trap_detected"] = m.trap_detected;
+  j["navigation_time"] = m.navigation_time;
+  j["steps"] = m.steps;
+  j["wall_time_s"] = m.wall_time_s;
+  // impnav's additions
+  j["status"] = m.status;
+  if (m.error) {
+    j["error"] = {{"step", m.error->step}, {"time", m.error->time}, {"reason", m.error->reason}};
+  } else {
+    j["error"] = nullptr;
+  }
+  j["description"] = sc.description;
+  j["dof"] = n;
+  j["robot_file"] = sc.robot_file;
+  j["tool"] = chain.tool_link;
+  j["start"] = vecJson<3>(sc.start_x);
+  j["start_joints"] = chainVecJson(sc.start_q);
+  nlohmann::ordered_json target;
+  target["position"] = vecJson<3>(sc.target.position);
+  target["motion"] = motionName(sc.target.motion);
+  if (sc.target.motion == TargetMotion::circle) {
+    target["radius"] = sc.target.radius;
+    target["omega"] = sc.target.omega;
+  }
+  if (sc.target.motion == TargetMotion::line) target["velocity"] = vecJson<3>(sc.target.velocity);
+  if (sc.target_orientation) {
+    const Eigen::Quaterniond& qt = *sc.target_orientation;
+    target["orientation"] = {{"quaternion", {qt.w(), qt.x(), qt.y(), qt.z()}}};
+  }
+  j["target"] = target;
+  nlohmann::ordered_json obs = nlohmann::ordered_json::array();
+  for (const Obstacle<3>& o : sc.obstacles)
+    obs.push_back({{"center", vecJson<3>(o.center)}, {"radius", o.radius}});
+  j["obstacles"] = obs;
+  nlohmann::ordered_json limits = nlohmann::ordered_json::array();
+  nlohmann::ordered_json tl = nlohmann::ordered_json::array();
+  for (int i = 0; i < n; ++i) {
+    const ChainJoint& jt = chain.joints[i];
+    limits.push_back({finiteOrNull(jt.q_min), finiteOrNull(jt.q_max)});
+    tl.push_back(finiteOrNull(jt.effort_limit));
+  }
+  j["joint_limits"] = limits;
+  j["torque_limits"] = tl;
+  const ChainImpedanceParams& c = sc.controller;
+  nlohmann::ordered_json ctrl;
+  ctrl["type"] = "impedance";
+  ctrl["stiffness"] = c.stiffness;
+  ctrl["damping"] = c.damping;
+  ctrl["repulsion"] = nullptr;
+  ctrl["joint_limit_damping"] = c.joint_limit_damping;
+  ctrl["nullspace"] = {{"posture", c.posture.size() == n ? chainVecJson(c.posture)
+                                                         : nlohmann::ordered_json(nullptr)},
+                       {"stiffness", c.nullspace_stiffness},
+                       {"damping", c.nullspace_damping}};
+  if (sc.orientation_gains.given)
+    ctrl["orientation"] = {{"stiffness", sc.orientation_gains.stiffness},
+                           {"damping", sc.orientation_gains.damping}};
+  else
+    ctrl["orientation"] = nullptr;
+  ctrl["compensation"] = {{"coriolis", c.coriolis}, {"gravity", c.gravity}};
+  j["controller"] = ctrl;
+  j["simulation"] = {{"dt", sc.dt}, {"duration", sc.duration},
+                     {"integrator", std::string(toString(sc.integrator))},
+                     {"record_every", sc.record_every}};
+  j["tolerance"] = sc.tolerance;
+  j["rotation_tolerance"] = sc.rotation_tolerance;
+  j["overshoot"] = optJson(m.overshoot);
+  j["max_commanded_torque"] = m.max_commanded_torque;
+  j["max_tracking_error_last_period"] = optJson(m.max_tracking_error_last_period);
+  nlohmann::ordered_json fc;
+  for (int b = 0; b < kFlagCount; ++b) fc[flagName(b)] = m.flag_steps[static_cast<std::size_t>(b)];
+  j["flags_count"] = fc;
+  return j;
+}
+
+}  // namespace impnav

@@ -1,0 +1,292 @@
+// A scenario of an arm from a file: `robot: {model: panda | ur5e}` (the bundled robots/<name>.urdf)
+// or `robot: {file: PATH, tool: LINK}`, with `home`, `gravity`, `payload`, `joint_stops`; the
+// start (joints or a tool point solved by numerical IK), the target (with an optional
+// orientation), sphere obstacles, the chain impedance controller's keys, the simulation and the
+// success criteria (docs/scenario-format.md, docs/arms-from-files.md).
+#include <filesystem>
+#include <memory>
+
+#include <Eigen/Geometry>
+
+#include "impnav/model/chain_inverse_kinematics.hpp"
+#include "impnav/model/chain_kinematics.hpp"
+#include "impnav/model/chain_loader.hpp"
+#include "scenario_parts.hpp"
+
+namespace impnav::scenario_io {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kUnitTolerance = 1e-3;  // |‖quaternion‖ − 1| accepted (then normalised)
+constexpr double kMaxPayload = 1e3;      // [kg]
+constexpr int kTargetChecks = 200;       // positions of a moving target checked for reach
+
+ChainVec chainVector(const Reader& r, const Value& v, int n, const std::string& robot,
+                     std::string_view what, Domain d = Domain::any) {
+  const std::vector<double> xs = r.numbers(v, static_cast<std::size_t>(n), robot, what, d);
+  ChainVec out(n);
+  for (int i = 0; i < n; ++i) out[i] = xs[static_cast<std::size_t>(i)];
+  return out;
+}
+
+// A posture of n joints within the chain's limits, else a failure naming the joint.
+ChainVec posture(const Reader& r, const Value& v, const Chain& chain, const std::string& robot) {
+  const ChainVec q = chainVector(r, v, chain.dof, robot, "joint positions (rad)");
+  for (int i = 0; i < chain.dof; ++i) {
+    const ChainJoint& j = chain.joints[i];
+    if (!(q[i] >= j.q_min && q[i] <= j.q_max))
+      r.fail(v, fmt::format("q{} = {:g} rad is outside the limits of joint '{}' [{:g}, {:g}]",
+                            i + 1, q[i], j.name, j.q_min, j.q_max));
+  }
+  return q;
+}
+
+std::string jointKeysText(std::string_view key) {
+  return fmt::format("{} is only for the thesis arms (elbow3, planar2): an arm from a file takes "
+                     "its links, limits and friction from the file",
+                     key);
+}
+
+struct LoadedArm {
+  std::shared_ptr<const Chain> chain;
+  std::string name, file;
+};
+
+LoadedArm loadArm(const Reader& r, const Map& robot, const std::string& origin) {
+  for (std::string_view key : {"base_height", "links", "friction", "joint_limits", "torque_limits"})
+    if (auto v = robot.get(key)) r.fail(*v, jointKeysText(key));
+  ChainOptions options;
+  if (auto v = robot.get("tool")) {
+    options.tool = r.text(*v);
+    if (options.tool.empty()) r.fail(*v, "expected the name of a link, got an empty text");
+  }
+  if (auto v = robot.get("gravity")) options.gravity = vector<3>(r, *v, "an arm from a file", "numbers (m/s^2)");
+
+  LoadedArm arm;
+  Chain chain;
+  if (auto v = robot.get("file")) {
+    const std::string given = r.text(*v);
+    if (given.empty()) r.fail(*v, "expected the path of a URDF or MJCF file, got an empty text");
+    fs::path file(given);
+    if (file.is_relative()) file = fs::path(origin).parent_path() / file;
+    std::error_code ec;
+    const fs::file_status st = fs::status(file, ec);
+    if (!fs::exists(st))
+      r.fail(*v, fmt::format("{}: no such file (a relative path is relative to the scenario file)",
+                             file.string()));
+    if (!fs::is_regular_file(st)) r.fail(*v, fmt::format("{}: not a regular file", file.string()));
+    try {
+      chain = loadChainFile(file, options);
+    } catch (const Error& e) {
+      r.fail(*v, e.what());
+    }
+    arm.name = file.stem().string();
+    arm.file = file.string();
+  } else {
+    const Value model = *robot.get("model");
+    const std::string name = r.text(model);
+    try {
+      arm.file = bundledArmFile(name).string();
+      chain = loadBundledArm(name, options);
+    } catch (const Error& e) {
+      r.fail(options.tool.empty() ? model : *robot.get("tool"), e.what());
+    }
+    arm.name = name;
+  }
+  if (auto v = robot.get("payload")) {
+    const double mass = r.number(*v, Domain::nonnegative);
+    if (mass > kMaxPayload)
+      r.fail(*v, fmt::format("must be at most {:g} kg, got {:g}", kMaxPayload, mass));
+    if (mass > 0.0) addPointMassToLastBody(chain, mass, chain.tool_origin);
+  }
+  arm.chain = std::make_shared<const Chain>(std::move(chain));
+  return arm;
+}
+
+// `controller` of an arm from a file: the chain impedance's keys.
+void parseChainController(const Reader& r, const Map& c, const Chain& chain,
+                          const std::string& robot, ChainScenario& s) {
+  ChainImpedanceParams& p = s.controller;
+  for (std::string_view key : {"repulsion", "navigation", "saturation", "singularity"})
+    if (auto v = c.get(key))
+      r.fail(*v, fmt::format("not available for arms from files yet (the chain impedance "
+                             "controller has stiffness, damping, joint_limit_damping, nullspace, "
+                             "orientation, compensation)"));
+  if (auto v = c.get("type"))
+    if (r.choice(*v, {"impedance", "joint_pd"}) != "impedance")
+      r.fail(*v, "an arm from a file has the impedance controller only (type: impedance)");
+  if (auto v = c.get("stiffness")) p.stiffness = r.number(*v, Domain::positive);
+  if (auto v = c.get("damping")) p.damping = r.number(*v, Domain::nonnegative);
+  if (auto v = c.get("joint_limit_damping")) p.joint_limit_damping = r.number(*v, Domain::nonnegative);
+  if (auto v = c.get("nullspace")) {
+    const Map m(r, *v, {"posture", "stiffness", "damping"});
+    if (auto x = m.get("damping")) p.nullspace_damping = r.number(*x, Domain::nonnegative);
+    const auto posture_v = m.get("posture");
+    const auto stiffness_v = m.get("stiffness");
+    if (posture_v) p.posture = posture(r, *posture_v, chain, robot);
+    if (stiffness_v) p.nullspace_stiffness = r.number(*stiffness_v, Domain::positive);
+    if (posture_v && !stiffness_v)
+      r.failAt(*v, "stiffness", "missing; a posture needs the stiffness that pulls toward it (a "
+                                "number > 0, 1/s^2)");
+    if (stiffness_v && !posture_v)
+      r.failAt(*v, "posture", fmt::format("missing; the stiffness pulls toward a posture ({} "
+                                          "joint positions, rad)", chain.dof));
+  }
+  if (auto v = c.get("orientation")) {
+    const Map m(r, *v, {"stiffness", "damping"});
+    s.orientation_gains.given = true;
+    if (auto x = m.get("stiffness")) s.orientation_gains.stiffness = r.number(*x, Domain::positive);
+    if (auto x = m.get("damping")) s.orientation_gains.damping = r.number(*x, Domain::nonnegative);
+  }
+  if (auto v = c.get("compensation")) {
+    const Map m(r, *v, {"inertia", "coriolis", "gravity", "friction"});
+    for (std::string_view key : {"inertia", "friction"})
+      if (auto x = m.get(key))
+        r.fail(*x, "not available for arms from files yet (the chain controller compensates "
+                   "with the exact model; coriolis and gravity may be switched off)");
+    if (auto x = m.get("coriolis")) p.coriolis = r.boolean(*x);
+    if (auto x = m.get("gravity")) p.gravity = r.boolean(*x);
+  }
+}
+
+// `target.orientation`: {quaternion: [w, x, y, z]} or {rpy: [r, p, y]} (fixed axes x-y-z, rad).
+Eigen::Quaterniond parseOrientation(const Reader& r, const Value& v) {
+  const Map m(r, v, {"quaternion", "rpy"});
+  const auto quat = m.get("quaternion");
+  const auto rpy = m.get("rpy");
+  if (quat && rpy) r.fail(*rpy, "give either quaternion or rpy, not both");
+  if (quat) {
+    const Vec<4> w = vector<4>(r, *quat, "an orientation", "numbers [w, x, y, z]");
+    const double norm = w.norm();
+    if (std::abs(norm - 1.0) > kUnitTolerance)
+      r.fail(*quat, fmt::format("not a unit quaternion: its norm is {:g} (must be 1 within {:g})",
+                                norm, kUnitTolerance));
+    return Eigen::Quaterniond(w[0], w[1], w[2], w[3]).normalized();
+  }
+  if (rpy) {
+    const Vec3 a = vector<3>(r, *rpy, "an orientation", "numbers [roll, pitch, yaw] (rad)");
+    if (a.cwiseAbs().maxCoeff() > 100.0)
+      r.fail(*rpy, "angles beyond ±100 rad are not supported");
+    const Mat3 R = (Eigen::AngleAxisd(a[2], Vec3::UnitZ()) * Eigen::AngleAxisd(a[1], Vec3::UnitY()) *
+                    Eigen::AngleAxisd(a[0], Vec3::UnitX()))
+                       .toRotationMatrix();
+    return Eigen::Quaterniond(R).normalized();
+  }
+  r.fail(v, "expected {quaternion: [w, x, y, z]} or {rpy: [roll, pitch, yaw]}");
+}
+
+std::string pointIn(const Vec3& x) { return pointText<3>(x); }
+
+// The IK seed: robot.home, else the middle of the joint ranges.
+ChainVec seedOf(const ChainScenario& s) {
+  return s.home.size() == s.dof() ? s.home : chainMidRange(*s.chain);
+}
+
+// Solves the tool point x by IK from `seed`, or fails at `where` saying how near it came.
+ChainVec solveOrFail(const Reader& r, const Value& where, const ChainScenario& s, const Vec3& x,
+                     const ChainVec& seed, std::string_view what) {
+  const ChainIkResult ik = chainInverseKinematics(*s.chain, x, seed);
+  if (!ik.converged)
+    r.fail(where, fmt::format("{} {} m cannot be reached by {} within its joint limits: the "
+                              "nearest tool point found is {:.3g} m away ({} starts from {})",
+                              what, pointIn(x), s.robot, ik.error, ik.starts,
+                              s.home.size() == s.dof() ? "robot.home" : "the middle of the joint ranges"));
+  return ik.q;
+}
+
+void parseChainStart(const Reader& r, const Value& v, ChainScenario& s) {
+  const Chain& chain = *s.chain;
+  if (v.node.IsSequence()) {
+    s.start_x = vector<3>(r, v, s.robot, "numbers (the tool point, m)");
+    s.start_q = solveOrFail(r, v, s, s.start_x, seedOf(s), "the start point");
+  } else {
+    if (!v.node.IsMap())
+      r.fail(v, fmt::format("expected the tool point (a list of 3 numbers) or {{joints: [...]}} "
+                            "({} joint positions), got {}", chain.dof, describe(v.node)));
+    const Map start(r, v, {"joints"});
+    const Value joints = start.require("joints", fmt::format("{} joint positions in rad", chain.dof));
+    s.start_q = posture(r, joints, chain, s.robot);
+  }
+  ChainData d = makeChainData(chain);
+  chainKinematics(chain, d, s.start_q);
+  s.start_x = d.tool_p;
+}
+
+// The start outside every obstacle; every position the target takes reachable and outside them.
+void checkChainScene(const Reader& r, const ChainScenario& s, const Value& start,
+                     const Value& position, const std::optional<Value>& motion) {
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    const Obstacle<3>& o = s.obstacles[i];
+    if (contains(o, s.start_x))
+      r.fail(start, fmt::format("the start point {} m is inside (or on) obstacles[{}] (center {}, "
+                                "radius {:g})", pointIn(s.start_x), i, pointIn(o.center), o.radius));
+  }
+  const bool moving = s.target.motion != TargetMotion::fixed;
+  double horizon = s.duration;
+  if (s.target.motion == TargetMotion::circle && s.target.omega != 0.0)
+    horizon = std::min(horizon, 2.0 * kPi / std::abs(s.target.omega));
+  const int n = moving ? kTargetChecks : 0;
+  ChainVec seed = s.start_q;  // warm start along the path
+  for (int k = 0; k <= n; ++k) {
+    const double t = n > 0 ? horizon * k / n : 0.0;
+    const Vec3 x = s.target.positionAt(t);
+    const Value& where = moving ? *motion : position;
+    if (!x.allFinite()) r.fail(where, fmt::format("the target's position at t = {:.4g} s is not finite", t));
+    const std::string what =
+        moving ? fmt::format("the moving target at t = {:.4g} s,", t) : std::string("the target");
+    seed = solveOrFail(r, where, s, x, seed, what);
+    for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+      const Obstacle<3>& o = s.obstacles[i];
+      if (contains(o, x))
+        r.fail(where, fmt::format("the target{} {} m is inside (or on) obstacles[{}] (center {}, "
+                                  "radius {:g})", moving ? fmt::format(" at t = {:.4g} s", t) : "",
+                                  pointIn(x), i, pointIn(o.center), o.radius));
+    }
+  }
+}
+
+}  // namespace
+
+ChainScenario buildChainScenario(const Reader& r, const Map& top, const Map& robot,
+                                 const std::string& origin) {
+  ChainScenario s;
+  s.source = origin;
+  parseNaming(r, top, origin, s.name, s.description);
+
+  LoadedArm arm = loadArm(r, robot, origin);
+  s.chain = arm.chain;
+  s.robot = arm.name;
+  s.robot_file = arm.file;
+  const Chain& chain = *s.chain;
+  if (auto v = robot.get("joint_stops")) s.joint_stops = r.boolean(*v);
+  if (auto v = robot.get("home")) s.home = posture(r, *v, chain, s.robot);
+
+  if (auto v = top.get("obstacles")) s.obstacles = parseObstacles<3>(r, *v, s.robot);
+  std::optional<Value> gains;  // controller.orientation
+  if (auto v = top.get("controller")) {
+    const Map c(r, *v, {"type", "stiffness", "damping", "repulsion", "joint_limit_damping",
+                        "saturation", "navigation", "compensation", "singularity", "nullspace",
+                        "orientation"});
+    parseChainController(r, c, chain, s.robot, s);
+    gains = c.get("orientation");
+  }
+  parseSimulation(r, top, s.dt, s.duration, s.integrator, s.record_every);
+  parseSuccess(r, top, s.tolerance, &s.rotation_tolerance);
+
+  const Value start = top.require("start", fmt::format("the tool point (a list of 3 numbers) or "
+                                                       "{{joints: [...]}} ({} joint positions)",
+                                                       chain.dof));
+  parseChainStart(r, start, s);
+  const Value target = top.require("target", "the target point (a list of 3 numbers) or "
+                                             "{position, motion, orientation}");
+  std::optional<Value> orientation;
+  const auto [position, motion] = parseTarget<3>(r, target, s.robot, s.target, &orientation);
+  if (orientation) s.target_orientation = parseOrientation(r, *orientation);
+  if (gains && !s.target_orientation)
+    r.fail(*gains, "needs target.orientation (these gains act on the tool's orientation error)");
+  checkChainScene(r, s, start, position, motion);
+  return s;
+}
+
+}  // namespace impnav::scenario_io

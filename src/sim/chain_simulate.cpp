@@ -1,0 +1,290 @@
+#include "impnav/sim/chain_simulate.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "impnav/control/flags.hpp"
+#include "impnav/model/chain_forward_dynamics.hpp"
+#include "loop_checks.hpp"
+
+namespace impnav {
+namespace {
+
+using namespace sim_detail;  // NOLINT: the checks both loops share
+
+class VectorSink final : public ChainTrajectorySink {
+ public:
+  explicit VectorSink(std::vector<ChainStepRecord>& rows) : rows_(rows) {}
+  void record(const ChainStepRecord& row) override { rows_.push_back(row); }
+
+ private:
+  std::vector<ChainStepRecord>& rows_;
+};
+
+// The target's acceleration [m/s^2] (a circle's centripetal one; 0 otherwise).
+Vec3 targetAcceleration(const Target<3>& t, double time) {
+  Vec3 a = Vec3::Zero();
+  if (t.motion == TargetMotion::circle) {
+    const double w2 = t.omega * t.omega;
+    a[0] = -t.radius * w2 * std::cos(t.omega * time);
+    a[1] = -t.radius * w2 * std::sin(t.omega * time);
+  }
+  return a;
+}
+
+// The plant's acceleration at (q, q̇) under τ, through `data` (a full dynamics evaluation).
+void plantAcceleration(const Chain& chain, ChainData& data, const ChainVec& q, const ChainVec& qd,
+                       const ChainVec& tau, ChainVec& qdd) {
+  chainForwardDynamics(chain, data, q, qd, tau);
+  qdd = data.qdd;
+}
+
+bool applyStops(const Chain& chain, ChainVec& q, ChainVec& qd) {
+  bool stopped = false;
+  for (int i = 0; i < chain.dof; ++i) {
+    const ChainJoint& j = chain.joints[i];
+    if (q[i] > j.q_max) {
+      q[i] = j.q_max;
+      if (qd[i] > 0.0) qd[i] = 0.0;
+      stopped = true;
+    } else if (q[i] < j.q_min) {
+      q[i] = j.q_min;
+      if (qd[i] < 0.0) qd[i] = 0.0;
+      stopped = true;
+    }
+  }
+  return stopped;
+}
+
+}  // namespace
+
+ChainLoop makeChainLoop(const ChainScenario& sc) {
+  const Chain& chain = *sc.chain;
+  const int n = chain.dof;
+  ChainLoop l;
+  l.control = makeChainImpedanceData(chain);
+  l.plant = makeChainData(chain);
+  for (ChainVec* v : {&l.q, &l.qd, &l.commanded, &l.tau, &l.qdd, &l.q0, &l.v0, &l.a2, &l.a3, &l.a4,
+                      &l.qt, &l.vt})
+    *v = ChainVec::Zero(n);
+  l.q = sc.start_q;
+  return l;
+}
+
+void chainControl(const ChainScenario& sc, ChainLoop& l, double t, ChainStepRecord& out) {
+  const Chain& chain = *sc.chain;
+  const int n = chain.dof;
+  l.target.position = sc.target.positionAt(t);
+  l.target.velocity = sc.target.velocityAt(t);
+  l.target.acceleration = targetAcceleration(sc.target, t);
+  chainImpedanceTorque(chain, sc.controller, l.control, l.q, l.qd, l.target);
+  const ChainImpedanceData& c = l.control;
+
+  std::uint32_t flags = 0;
+  l.commanded = c.tau_task + c.tau_null + c.tau_limits;  // before the controller's clip
+  if (!l.commanded.allFinite() || !c.tau.allFinite()) {
+    flags |= kFlagClamped;
+    l.commanded.setZero();
+    l.tau.setZero();
+  } else {
+    for (int i = 0; i < n; ++i) {
+      const double lim = chain.joints[i].effort_limit;
+      l.tau[i] = std::clamp(c.tau[i], -lim, lim);  // the actuators can never do more
+      if (std::abs(l.commanded[i]) > lim * (1.0 + 1e-12)) flags |= kFlagSaturated;
+    }
+  }
+  if (c.lambda2 > 0.0) flags |= kFlagSingular;
+  if (c.limits_active) flags |= kFlagJointLimit;
+
+  out.x = c.x;
+  out.target = l.target.position;
+  out.q = l.q;
+  out.qd = l.qd;
+  out.tau = l.tau;
+  out.mode = ControlMode::impedance;
+  out.has_obstacles = !sc.obstacles.empty();
+  out.clearance = 0.0;
+  out.sensed.setZero();
+  if (out.has_obstacles) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const Obstacle<3>& o : sc.obstacles) {
+      const double d = signedDistance(o, c.x);
+      if (d < best) {
+        best = d;
+        const Vec3 r = c.x - o.center;
+        const double rn = r.norm();
+        out.sensed = o.center + (rn > 0.0 ? Vec3(r / rn) : Vec3::UnitZ()) * o.radius;
+      }
+    }
+    out.clearance = best;
+    if (best < 0.0) flags |= kFlagInsideObstacle;
+  }
+  out.flags = flags;
+}
+
+void chainAdvance(const ChainScenario& sc, ChainLoop& l) {
+  const Chain& chain = *sc.chain;
+  const double dt = sc.dt;
+  // The controller's model is the plant's: with full compensation its mass-matrix factor and
+  // bias at this state are the plant's, so q̈ comes without another dynamics evaluation.
+  if (sc.controller.gravity && sc.controller.coriolis) {
+    chainAccelerationFromTerms(chain, l.control.model, l.qd, l.tau);
+    l.qdd = l.control.model.qdd;
+  } else {
+    plantAcceleration(chain, l.plant, l.q, l.qd, l.tau, l.qdd);
+  }
+  switch (sc.integrator) {
+    case Integrator::euler:
+      l.q = l.q + l.qd * dt + 0.5 * l.qdd * dt * dt;
+      l.qd = l.qd + l.qdd * dt;
+      break;
+    case Integrator::semi_implicit:
+      l.qd = l.qd + l.qdd * dt;
+      l.q = l.q + l.qd * dt;
+      break;
+    case Integrator::rk4: {
+      l.q0 = l.q;
+      l.v0 = l.qd;
+      // stage 2
+      l.qt = l.q0 + 0.5 * dt * l.v0;
+      l.vt = l.v0 + 0.5 * dt * l.qdd;
+      plantAcceleration(chain, l.plant, l.qt, l.vt, l.tau, l.a2);
+      l.a4 = l.vt;  // v2, kept for the sums below (a4 is written last)
+      // stage 3
+      l.qt = l.q0 + 0.5 * dt * l.a4;
+      l.vt = l.v0 + 0.5 * dt * l.a2;
+      plantAcceleration(chain, l.plant, l.qt, l.vt, l.tau, l.a3);
+      // q' = q0 + dt/6 (v1 + 2 v2 + 2 v3 + v4), v4 = v0 + dt a3
+      l.q = l.q0 + (dt / 6.0) * (l.v0 + 2.0 * l.a4 + 2.0 * l.vt + (l.v0 + dt * l.a3));
+      // stage 4
+      l.qt = l.q0 + dt * l.vt;
+      l.vt = l.v0 + dt * l.a3;
+      plantAcceleration(chain, l.plant, l.qt, l.vt, l.tau, l.a4);
+      l.qd = l.v0 + (dt / 6.0) * (l.qdd + 2.0 * l.a2 + 2.0 * l.a3 + l.a4);
+      break;
+    }
+  }
+}
+
+long recordedRows(const ChainScenario& sc) {
+  const long n_steps = stepCount(sc.duration, sc.dt);
+  const long every = std::max(1, sc.record_every);
+  return n_steps / every + 1 + (n_steps % every != 0 ? 1 : 0);
+}
+
+ChainSimResult simulate(const ChainScenario& sc, const std::function<void(double)>& progress) {
+  ChainSimResult res;
+  res.records.reserve(static_cast<std::size_t>(recordedRows(sc) + 1));
+  VectorSink sink(res.records);
+  SimOptions options;
+  options.progress = progress;
+  res.metrics = simulate(sc, sink, options);
+  return res;
+}
+
+RunMetrics simulate(const ChainScenario& sc, ChainTrajectorySink& sink, const SimOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const Chain& chain = *sc.chain;
+  const int n = chain.dof;
+  const std::function<void(double)>& progress = options.progress;
+
+  RunMetrics m;
+  const long n_steps = stepCount(sc.duration, sc.dt);
+  const int every = std::max(1, sc.record_every);
+  m.max_abs_torque.assign(static_cast<std::size_t>(n), 0.0);
+  m.max_commanded_torque.assign(static_cast<std::size_t>(n), 0.0);
+
+  const bool static_target = sc.target.motion == TargetMotion::fixed;
+  const Vec3 start_x = sc.start_x;
+  const Vec3 goal = sc.target.position;
+  const double approach = (goal - start_x).norm();
+  const Vec3 axis = approach > 0.0 ? Vec3((goal - start_x) / approach) : Vec3::Zero();
+  if (static_target) {
+    m.max_path_deviation = 0.0;
+    m.overshoot = 0.0;
+  }
+  double window = 2.0;
+  if (sc.target.motion == TargetMotion::circle && sc.target.omega != 0.0)
+    window = 2.0 * kPi / std::abs(sc.target.omega);
+  const double window_start = static_cast<double>(n_steps) * sc.dt - window;
+  if (!static_target) m.max_tracking_error_last_period = 0.0;
+
+  ChainLoop loop = makeChainLoop(sc);
+  ChainStepRecord rec;
+  bool inside = false;
+  double inside_since = 0.0;
+  Vec3 x_prev = start_x;
+  const long progress_every = std::max(1L, n_steps / 200);
+  const std::string hint = blowUpHint(sc.target);
+
+  for (long k = 0; k <= n_steps; ++k) {
+    const double t = static_cast<double>(k) * sc.dt;
+    chainControl(sc, loop, t, rec);
+    rec.t = t;
+    const bool clamped = (rec.flags & kFlagClamped) != 0;
+    if (clamped) {
+      m.status = 3;
+      m.error = RunError{k, t, "the controller's torque is not finite (gains too large?)"};
+    }
+    if (rec.flags & kFlagSaturated) m.torque_limit_exceeded = true;
+    for (int i = 0; i < n; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      m.max_commanded_torque[u] = std::max(m.max_commanded_torque[u], std::abs(loop.commanded[i]));
+      m.max_abs_torque[u] = std::max(m.max_abs_torque[u], std::abs(loop.tau[i]));
+      m.max_joint_limit_excursion = std::max({m.max_joint_limit_excursion,
+                                              loop.q[i] - chain.joints[i].q_max,
+                                              chain.joints[i].q_min - loop.q[i]});
+    }
+    for (int b = 0; b < kFlagCount; ++b)
+      if (rec.flags & (1u << b)) ++m.flag_steps[static_cast<std::size_t>(b)];
+
+    const Vec3& x = rec.x;
+    const double err = (x - rec.target).norm();
+    if (err <= sc.tolerance) {
+      if (!inside) inside_since = t;
+      inside = true;
+    } else {
+      inside = false;
+    }
+    m.final_error = err;
+    if (rec.has_obstacles)
+      m.min_clearance = m.min_clearance ? std::min(*m.min_clearance, rec.clearance) : rec.clearance;
+    if (static_target) {
+      m.max_path_deviation = std::max(*m.max_path_deviation, segmentDistance<3>(x, start_x, goal));
+      m.overshoot = std::max(*m.overshoot, (x - start_x).dot(axis) - approach);
+    } else if (t >= window_start - 1e-12) {
+      m.max_tracking_error_last_period = std::max(*m.max_tracking_error_last_period, err);
+    }
+    m.path_length += (x - x_prev).norm();
+    x_prev = x;
+
+    if (k % every == 0 || k == n_steps || clamped) sink.record(rec);
+    if (k == n_steps || clamped) break;
+
+    chainAdvance(sc, loop);
+    m.steps = k + 1;
+    if (auto fault = stateFault(loop.q, loop.qd, hint)) {
+      m.status = 3;
+      m.error = RunError{k + 1, static_cast<double>(k + 1) * sc.dt, *fault};
+      break;
+    }
+    if (sc.joint_stops && applyStops(chain, loop.q, loop.qd)) ++m.joint_stop_steps;
+    if (progress && k % progress_every == 0)
+      progress(static_cast<double>(k) / static_cast<double>(n_steps));
+    if (options.stop && k % kStopPollSteps == 0 && options.stop()) {
+      m.stopped = true;
+      break;
+    }
+  }
+  m.reached = inside && m.status == 0;
+  if (m.reached) m.time_to_reach = inside_since;
+  if (m.overshoot) m.overshoot = std::max(*m.overshoot, 0.0);
+  m.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  if (progress && !m.stopped) progress(1.0);
+  return m;
+}
+
+}  // namespace impnav

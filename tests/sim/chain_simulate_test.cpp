@@ -1,0 +1,150 @@
+// The closed loop of an arm from a file (src/sim/chain_simulate.cpp): it reaches, it reports a
+// blow-up as status 3 without a non-finite row, its step allocates nothing, and with the plant's
+// own model the tool follows the decoupled law.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <filesystem>
+#include <memory>
+
+#include "impnav/control/flags.hpp"
+#include "impnav/io/scenario.hpp"
+#include "impnav/model/chain_kinematics.hpp"
+#include "impnav/model/chain_loader.hpp"
+#include "impnav/sim/chain_simulate.hpp"
+#include "support/alloc_counter.hpp"
+
+namespace impnav {
+namespace {
+
+namespace fs = std::filesystem;
+
+ChainScenario pandaScene() {
+  ChainScenario s;
+  s.name = "panda_test";
+  s.robot = "panda";
+  s.chain = std::make_shared<const Chain>(loadBundledArm("panda"));
+  s.start_q = ChainVec(7);
+  s.start_q << 0, -0.785, 0, -2.356, 0, 1.571, 0.785;
+  ChainData d = makeChainData(*s.chain);
+  chainKinematics(*s.chain, d, s.start_q);
+  s.start_x = d.tool_p;
+  s.target.position = Vec3(0.45, 0.15, 0.40);
+  s.controller.stiffness = 9.0;
+  s.controller.damping = 6.0;
+  s.dt = 0.002;
+  s.duration = 4.0;
+  return s;
+}
+
+bool finiteRow(const ChainStepRecord& r) {
+  return std::isfinite(r.t) && r.x.allFinite() && r.target.allFinite() && r.q.allFinite() &&
+         r.qd.allFinite() && r.tau.allFinite();
+}
+
+TEST(ChainSimulate, PandaReachesAStaticTarget) {
+  for (Integrator in : {Integrator::euler, Integrator::semi_implicit, Integrator::rk4}) {
+    ChainScenario s = pandaScene();
+    s.integrator = in;
+    const ChainSimResult r = simulate(s);
+    SCOPED_TRACE(std::string(toString(in)));
+    EXPECT_EQ(r.metrics.status, 0);
+    EXPECT_TRUE(r.metrics.reached);
+    EXPECT_LT(r.metrics.final_error, s.tolerance);
+    ASSERT_EQ(static_cast<long>(r.records.size()), recordedRows(s));
+    for (const ChainStepRecord& row : r.records) ASSERT_TRUE(finiteRow(row));
+    // Critically damped (B^2 = 4K) with the exact model: no overshoot beyond a millimetre.
+    EXPECT_LT(*r.metrics.overshoot, 1e-3);
+    EXPECT_EQ(r.metrics.max_abs_torque.size(), 7u);
+  }
+}
+
+// With the plant's own model and no limits active, the tool obeys x'' = K (x_d - x) - B x' per
+// axis: from rest, after t the error of an axis is e0 (1 + w t) exp(-w t) for B = 2w, K = w^2.
+// The torque is held over each step (sample and hold), so the loop follows the law to O(dt).
+double deviationFromTheLaw(double dt) {
+  ChainScenario s = pandaScene();
+  s.integrator = Integrator::rk4;
+  s.dt = dt;
+  s.duration = 1.0;
+  const ChainSimResult r = simulate(s);
+  EXPECT_EQ(r.metrics.flag_steps[4], 0) << "a joint-limit damper acted";
+  EXPECT_FALSE(r.metrics.torque_limit_exceeded);
+  const double w = 3.0;
+  const Vec3 e0 = s.target.position - s.start_x;
+  double worst = 0.0;
+  for (const ChainStepRecord& row : r.records) {
+    const Vec3 expected = s.target.position - e0 * (1.0 + w * row.t) * std::exp(-w * row.t);
+    worst = std::max(worst, (row.x - expected).norm());
+  }
+  return worst;
+}
+
+TEST(ChainSimulate, ToolFollowsTheDecoupledLaw) {
+  const double coarse = deviationFromTheLaw(0.002), fine = deviationFromTheLaw(0.001);
+  // A wrong law would leave a deviation that does not vanish with dt; the hold's does, linearly
+  // (measured: 1.05 mm at 2 ms, 0.52 mm at 1 ms, of a 0.26 m move).
+  EXPECT_LT(coarse, 0.01 * (pandaScene().target.position - pandaScene().start_x).norm());
+  EXPECT_NEAR(coarse / fine, 2.0, 0.2);  // first order in dt
+}
+
+TEST(ChainSimulate, ABlowUpIsStatus3WithAReasonAndNoNonFiniteRow) {
+  ChainScenario s = pandaScene();
+  s.controller.stiffness = 1e12;
+  s.controller.damping = 1e6;
+  s.dt = 0.01;
+  s.duration = 2.0;
+  Chain c = *s.chain;
+  for (int i = 0; i < c.dof; ++i) c.joints[i].effort_limit = std::numeric_limits<double>::infinity();
+  s.chain = std::make_shared<const Chain>(c);
+  s.joint_stops = false;
+  const ChainSimResult r = simulate(s);
+  EXPECT_EQ(r.metrics.status, 3);
+  ASSERT_TRUE(r.metrics.error.has_value());
+  EXPECT_FALSE(r.metrics.error->reason.empty());
+  for (const ChainStepRecord& row : r.records) ASSERT_TRUE(finiteRow(row));
+}
+
+TEST(ChainSimulate, JointStopsHoldTheLimits) {
+  ChainScenario s = pandaScene();
+  // No gravity compensation and no torque: the arm falls onto its stops.
+  s.controller.stiffness = 1e-9;
+  s.controller.damping = 0.0;
+  s.controller.gravity = false;
+  s.controller.nullspace_damping = 0.0;
+  s.controller.joint_limit_damping = 0.0;
+  s.integrator = Integrator::semi_implicit;  // explicit Euler gains energy on the undamped fall
+  s.duration = 3.0;
+  const ChainSimResult r = simulate(s);
+  EXPECT_EQ(r.metrics.status, 0);
+  EXPECT_GT(r.metrics.joint_stop_steps, 0);
+  EXPECT_LE(r.metrics.max_joint_limit_excursion, 0.0);
+}
+
+TEST(ChainSimulate, AStepAllocatesNothing) {
+  for (Integrator in : {Integrator::euler, Integrator::semi_implicit, Integrator::rk4}) {
+    ChainScenario s = pandaScene();
+    s.integrator = in;
+    s.obstacles = {{Vec3(0.4, 0.1, 0.4), 0.03}, {Vec3(0.2, -0.2, 0.5), 0.05}};
+    s.target.motion = TargetMotion::circle;
+    s.target.radius = 0.05;
+    s.target.omega = 0.5;
+    ChainLoop loop = makeChainLoop(s);
+    ChainStepRecord rec;
+    rec.q = rec.qd = rec.tau = ChainVec::Zero(7);
+    const std::size_t n = testsupport::countAllocations([&] {
+      for (int k = 0; k < 50; ++k) {
+        chainControl(s, loop, k * s.dt, rec);
+        chainAdvance(s, loop);
+      }
+    });
+    EXPECT_EQ(n, 0u) << toString(in);
+    EXPECT_TRUE(loop.q.allFinite());
+    EXPECT_TRUE(rec.has_obstacles);
+  }
+}
+
+}  // namespace
+}  // namespace impnav
