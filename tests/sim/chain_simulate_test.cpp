@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 
 #include "impnav/control/flags.hpp"
@@ -15,6 +16,7 @@
 #include "impnav/model/chain_loader.hpp"
 #include "impnav/sim/chain_simulate.hpp"
 #include "support/alloc_counter.hpp"
+#include "support/elbow3_urdf.hpp"
 
 namespace impnav {
 namespace {
@@ -121,6 +123,40 @@ TEST(ChainSimulate, JointStopsHoldTheLimits) {
   EXPECT_EQ(r.metrics.status, 0);
   EXPECT_GT(r.metrics.joint_stop_steps, 0);
   EXPECT_LE(r.metrics.max_joint_limit_excursion, 0.0);
+}
+
+// The thesis elbow arm written as a URDF, run as an arm from a file, against the built-in elbow3
+// run by the thesis loop (sim/simulate.cpp): the same law (with a square J, Jᵀ Λ = M J⁻¹), the
+// same plant (recursive algorithms against elbow3's closed forms), the same Euler steps.
+TEST(ChainSimulate, Elbow3FromAUrdfRunsAsTheBuiltInElbow3) {
+  const std::string yaml_tail = "target: [0.50, -0.10, 0.25]\n"
+                                "controller: {stiffness: 4, damping: 4, joint_limit_damping: 10}\n"
+                                "simulation: {dt: 0.004, duration: 6}\n";
+  const Scenario<3> builtin = std::get<Scenario<3>>(parseScenario(
+      "robot: {model: elbow3}\nstart: {joints: [0.3, 0.5, -1.0]}\n" + yaml_tail, "e.yaml"));
+  const fs::path dir = fs::path(IMPNAV_TEST_TMP) / "chain_simulate_elbow3";
+  fs::create_directories(dir);
+  std::ofstream(dir / "elbow3.urdf") << testsupport::elbow3Urdf(builtin.arm);
+  std::ofstream(dir / "s.yaml") << "robot: {file: elbow3.urdf, gravity: [0, 0, -9.81]}\n"
+                                   "start: {joints: [0.3, 0.5, -1.0]}\n" + yaml_tail;
+  const ChainScenario chain = std::get<ChainScenario>(loadScenario(dir / "s.yaml"));
+  ASSERT_EQ(chain.dof(), 3);
+  EXPECT_LT((chain.start_x - builtin.start_x).norm(), 1e-15);
+  const SimResult<3> a = simulate(builtin);
+  const ChainSimResult b = simulate(chain);
+  ASSERT_EQ(a.records.size(), b.records.size());
+  EXPECT_TRUE(a.metrics.reached);
+  EXPECT_TRUE(b.metrics.reached);
+  double dq = 0.0, dx = 0.0, dtau = 0.0;
+  for (std::size_t k = 0; k < a.records.size(); ++k) {
+    dq = std::max(dq, (a.records[k].q - b.records[k].q).cwiseAbs().maxCoeff());
+    dx = std::max(dx, (a.records[k].x - b.records[k].x).norm());
+    dtau = std::max(dtau, (a.records[k].tau - b.records[k].tau).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(dq, 1e-9);
+  EXPECT_LT(dx, 1e-9);
+  EXPECT_LT(dtau, 1e-9);
+  EXPECT_NEAR(*a.metrics.time_to_reach, *b.metrics.time_to_reach, 1e-12);
 }
 
 TEST(ChainSimulate, AStepAllocatesNothing) {
