@@ -262,6 +262,7 @@ TEST(ArmRepulsion, PandaSelfPairsExcludeSameAdjacentAndTouchingBodies) {
     }
   EXPECT_EQ(kept, model.self_pairs.size());
   EXPECT_GT(kept, 20u);  // most non-adjacent pairs do take part
+  EXPECT_GT(touching, 0u);  // and some touch at q = 0 (outside the Panda's limits of joints 4, 6)
   // a home posture where a listed pair touches removes it
   ChainVec folded = ChainVec::Zero(7);
   folded[3] = -3.0;  // elbow folded: the hand comes down to the upper arm
