@@ -16,23 +16,14 @@
 #include <gtest/gtest.h>
 
 #include "apps/hardening_support.hpp"
+#include "support/sanitized.hpp"
 
 namespace impnav {
 namespace {
 
 using test::fs::path;
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-#else
-constexpr bool kSanitized = false;
-#endif
+constexpr bool kSanitized = IMPNAV_SANITIZED != 0;
 
 struct Measured {
   int status = -1;

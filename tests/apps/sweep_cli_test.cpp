@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "apps/hardening_support.hpp"
+#include "support/sanitized.hpp"
 #include "sweep/sweep_test_support.hpp"
 
 namespace impnav {
@@ -180,7 +181,7 @@ TEST(SweepIssue18, TenMillionRunsSayTheSizeStreamRunsCsvAndKeepMemoryFlat) {
   const CliResult r = waitCli(c, 60.0);
   EXPECT_EQ(r.status, 130) << r.err;
   EXPECT_GT(size1, size0) << "runs.csv does not grow while the sweep runs";
-#if !defined(__SANITIZE_ADDRESS__)  // ASan's quarantine holds freed memory by design
+#if !IMPNAV_SANITIZED  // ASan's quarantine holds freed memory by design
   EXPECT_LT(rss1 - rss0, 16 * 1024) << "resident memory grew from " << rss0 << " to " << rss1
                                     << " KiB in 2 s";
   EXPECT_LT(rss1, 100 * 1024) << rss1 << " KiB resident";

@@ -12,15 +12,9 @@
 #include <new>
 #include <vector>
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define IMPNAV_SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
-    __has_feature(memory_sanitizer)
-#define IMPNAV_SANITIZED 1
-#endif
-#endif
-#if defined(__GLIBC__) && !defined(IMPNAV_SANITIZED)
+#include "support/sanitized.hpp"
+
+#if defined(__GLIBC__) && !IMPNAV_SANITIZED
 #define IMPNAV_COUNT_MALLOC 1
 #endif
 
