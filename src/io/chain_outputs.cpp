@@ -16,7 +16,10 @@ using namespace output_detail;  // NOLINT: shared with outputs.cpp
 
 constexpr const char* kAxis[3] = {"x", "y", "z"};
 
-void appendHeader(fmt::memory_buffer& buf, int n) {
+// The pose columns (docs/poses.md), after the others, when the target has an orientation.
+constexpr const char* kQuat[4] = {"w", "x", "y", "z"};
+
+void appendHeader(fmt::memory_buffer& buf, int n, bool orientation) {
   auto out = std::back_inserter(buf);
   fmt::format_to(out, "t");
   for (const char* a : kAxis) fmt::format_to(out, ",{}", a);
@@ -25,10 +28,16 @@ void appendHeader(fmt::memory_buffer& buf, int n) {
     for (int i = 0; i < n; ++i) fmt::format_to(out, ",{}{}", col, i + 1);
   fmt::format_to(out, ",clearance,mode");
   for (const char* a : kAxis) fmt::format_to(out, ",sensed_{}", a);
-  fmt::format_to(out, ",flags\n");
+  fmt::format_to(out, ",flags");
+  if (orientation) {
+    for (const char* a : kQuat) fmt::format_to(out, ",quat_{}", a);
+    for (const char* a : kQuat) fmt::format_to(out, ",target_quat_{}", a);
+    fmt::format_to(out, ",rot_error");
+  }
+  fmt::format_to(out, "\n");
 }
 
-void appendRow(fmt::memory_buffer& buf, const ChainStepRecord& r, int n) {
+void appendRow(fmt::memory_buffer& buf, const ChainStepRecord& r, int n, bool orientation) {
   auto out = std::back_inserter(buf);
   fmt::format_to(out, "{}", r.t);
   for (int i = 0; i < 3; ++i) fmt::format_to(out, ",{}", r.x[i]);
@@ -46,7 +55,13 @@ void appendRow(fmt::memory_buffer& buf, const ChainStepRecord& r, int n) {
     else
       fmt::format_to(out, ",");
   }
-  fmt::format_to(out, ",{}\n", flagsText(r.flags));
+  fmt::format_to(out, ",{}", flagsText(r.flags));
+  if (orientation) {
+    for (int i = 0; i < 4; ++i) fmt::format_to(out, ",{}", r.quat[i]);
+    for (int i = 0; i < 4; ++i) fmt::format_to(out, ",{}", r.target_quat[i]);
+    fmt::format_to(out, ",{}", r.rot_error);
+  }
+  fmt::format_to(out, "\n");
 }
 
 nlohmann::ordered_json chainVecJson(const ChainVec& v) {
@@ -64,18 +79,20 @@ nlohmann::ordered_json finiteOrNull(double v) {
 std::string trajectoryCsv(const ChainSimResult& result) {
   fmt::memory_buffer buf;
   const int n = result.records.empty() ? 0 : static_cast<int>(result.records.front().q.size());
-  appendHeader(buf, n);
-  for (const ChainStepRecord& r : result.records) appendRow(buf, r, n);
+  const bool orientation = !result.records.empty() && result.records.front().has_orientation;
+  appendHeader(buf, n, orientation);
+  for (const ChainStepRecord& r : result.records) appendRow(buf, r, n, orientation);
   return fmt::to_string(buf);
 }
 
-ChainTrajectoryCsvWriter::ChainTrajectoryCsvWriter(const std::filesystem::path& file, int dof)
-    : file_(file), dof_(dof) {
-  appendHeader(file_.buffer(), dof_);
+ChainTrajectoryCsvWriter::ChainTrajectoryCsvWriter(const std::filesystem::path& file, int dof,
+                                                   bool orientation)
+    : file_(file), dof_(dof), orientation_(orientation) {
+  appendHeader(file_.buffer(), dof_, orientation_);
 }
 
 void ChainTrajectoryCsvWriter::record(const ChainStepRecord& row) {
-  appendRow(file_.buffer(), row, dof_);
+  appendRow(file_.buffer(), row, dof_, orientation_);
   file_.rowDone();
 }
 
@@ -92,6 +109,7 @@ nlohmann::ordered_json summaryJson(const ChainScenario& sc, const RunMetrics& m)
   j["reached"] = m.reached;
   j["time_to_reach"] = optJson(m.time_to_reach);
   j["final_error"] = m.final_error;
+  j["final_rotation_error"] = optJson(m.final_rotation_error);
   j["min_clearance"] = optJson(m.min_clearance);
   j["max_abs_torque"] = m.max_abs_torque;
   j["torque_limit_exceeded"] = m.torque_limit_exceeded;

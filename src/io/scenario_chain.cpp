@@ -138,6 +138,7 @@ void parseChainController(const Reader& r, const Map& c, const Chain& chain,
     s.orientation_gains.given = true;
     if (auto x = m.get("stiffness")) s.orientation_gains.stiffness = r.number(*x, Domain::positive);
     if (auto x = m.get("damping")) s.orientation_gains.damping = r.number(*x, Domain::nonnegative);
+    p.orientation = {s.orientation_gains.stiffness, s.orientation_gains.damping};
   }
   if (auto v = c.get("compensation")) {
     const Map m(r, *v, {"inertia", "coriolis", "gravity", "friction"});
@@ -283,6 +284,10 @@ ChainScenario buildChainScenario(const Reader& r, const Map& top, const Map& rob
   std::optional<Value> orientation;
   const auto [position, motion] = parseTarget<3>(r, target, s.robot, s.target, &orientation);
   if (orientation) s.target_orientation = parseOrientation(r, *orientation);
+  if (orientation && chain.dof < 6)
+    r.fail(*orientation, fmt::format("needs an arm of at least 6 joints to hold a pose (the tool's "
+                                     "position and orientation); {} has {}",
+                                     s.robot, chain.dof));
   if (gains && !s.target_orientation)
     r.fail(*gains, "needs target.orientation (these gains act on the tool's orientation error)");
   checkChainScene(r, s, start, position, motion);

@@ -146,7 +146,35 @@ void jointPanel(Script& s, const RunPlot& r, bool nav, const JointPanel& panel,
   s("  unset arrow; unset label");
 }
 
-// The thesis' three panels of one run.
+// Panel (d) of a pose run (a target with an orientation, docs/poses.md): the position error
+// |x_d − x| on the left axis and the rotation error (column rot_error) on the right one.
+void poseErrorPanel(Script& s, const RunPlot& r) {
+  const int dims = r.scan.task_dims;
+  std::string dist;
+  for (int d = 0; d < dims; ++d)
+    dist += fmt::format("{}(column({}) - column({}))**2", d ? " + " : "", colVar(r, kAxis[d]),
+                        colVar(r, std::string("target_") + kAxis[d]));
+  Range rot = r.range("rot_error");
+  rot.add(0.0);
+  s("  set title '(d) position error and rotation error'");
+  s("  set ylabel 'position error [m]'");
+  s("  set yrange [0:*]");
+  s("  set y2label 'rotation error [rad]'");
+  s("  set y2range {}", Range{0.0, rot.padded(0.06, 0.01).hi}.gp());
+  s("  set ytics nomirror; set y2tics");
+  std::vector<std::string> parts;
+  eventMarks(s, r, false, parts);
+  parts.push_back(fmt::format("{} skip 1 every {} using {}:(sqrt({})) with lines lw 2 "
+                              "lc rgb '{}' title 'position error'",
+                              dataVar(r), everyVar(r), colVar(r, "t"), dist, kColour[0]));
+  parts.push_back(fmt::format("{} skip 1 every {} using {}:{} axes x1y2 with lines lw 2 "
+                              "lc rgb '#d62728' title 'rotation error (right axis)'",
+                              dataVar(r), everyVar(r), colVar(r, "t"), colVar(r, "rot_error")));
+  plotCommand(s, parts);
+  s("  unset arrow; unset label; unset y2tics; unset y2label; set ytics mirror");
+}
+
+// The thesis' three panels of one run, and a fourth of the pose error when the run has one.
 void timePicture(Script& s, const RunPlot& r, const std::string& file_stem,
                  const std::string& title) {
   const int dims = r.scan.task_dims, n = r.scan.joints;
@@ -154,8 +182,9 @@ void timePicture(Script& s, const RunPlot& r, const std::string& file_stem,
   t.add(r.meta.error_time);  // the stop line lies after the last row written
   t = t.padded(0.0, 1e-3);
   const bool nav = r.scan.modes.count("navigation") > 0 && r.col("mode") > 0;
-  s.raw(pictureLoop(file_stem, 1200, 1200));
-  s("  set multiplot layout 3,1 title {} font ',14'", q(title));
+  const bool pose = r.col("rot_error") > 0;
+  s.raw(pictureLoop(file_stem, 1200, pose ? 1550 : 1200));
+  s("  set multiplot layout {},1 title {} font ',14'", pose ? 4 : 3, q(title));
   timeMargins(s, 0.72);
   s("  set xrange {}", t.gp());
 
@@ -202,6 +231,7 @@ void timePicture(Script& s, const RunPlot& r, const std::string& file_stem,
   jointPanel(s, r, nav, {"q", "q", "(b) joint angles", "angle [rad]", 0.2, false}, q_limits);
   jointPanel(s, r, nav, {"tau", "τ", "(c) actuator torques", "torque [N m]", 0.1, true},
              tau_limits);
+  if (pose) poseErrorPanel(s, r);
   s("  unset multiplot");
   s("  unset output");
   s("}}");

@@ -19,9 +19,12 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 enum class Kind { number, optional_number, text };
 
 // The contract's numeric columns hold numbers; clearance and sensed_* are empty without
-// obstacles; mode, flags and anything added later are not checked.
+// obstacles; the pose columns (quat_*, target_quat_*, rot_error: docs/poses.md) are numbers or
+// empty; mode, flags and anything added later are not checked.
 Kind kindOf(const std::string& name) {
   if (name == "clearance" || name.rfind("sensed_", 0) == 0) return Kind::optional_number;
+  if (name == "rot_error" || name.rfind("quat_", 0) == 0 || name.rfind("target_quat_", 0) == 0)
+    return Kind::optional_number;
   static const char* const kExact[] = {"t", "x", "y", "z", "target_x", "target_y", "target_z"};
   for (const char* n : kExact)
     if (name == n) return Kind::number;

@@ -70,6 +70,9 @@ ChainLoop makeChainLoop(const ChainScenario& sc) {
                       &l.qt, &l.vt})
     *v = ChainVec::Zero(n);
   l.q = sc.start_q;
+  if (sc.target_orientation)
+    l.target.orientation = ChainOrientationTarget{sc.target_orientation->normalized().toRotationMatrix(),
+                                                  Vec3::Zero(), Vec3::Zero()};
   return l;
 }
 
@@ -120,6 +123,12 @@ void chainControl(const ChainScenario& sc, ChainLoop& l, double t, ChainStepReco
     }
     out.clearance = best;
     if (best < 0.0) flags |= kFlagInsideObstacle;
+  }
+  out.has_orientation = c.pose_task;
+  if (c.pose_task) {
+    out.quat = quaternionFromRotation(c.model.tool_R);
+    out.target_quat = quaternionFromRotation(l.target.orientation->rotation);
+    out.rot_error = c.pose.rotation_angle;
   }
   out.flags = flags;
 }
@@ -242,13 +251,16 @@ RunMetrics simulate(const ChainScenario& sc, ChainTrajectorySink& sink, const Si
 
     const Vec3& x = rec.x;
     const double err = (x - rec.target).norm();
-    if (err <= sc.tolerance) {
+    // "reached" needs both tolerances when the target has an orientation
+    const bool pose_ok = !rec.has_orientation || rec.rot_error <= sc.rotation_tolerance;
+    if (err <= sc.tolerance && pose_ok) {
       if (!inside) inside_since = t;
       inside = true;
     } else {
       inside = false;
     }
     m.final_error = err;
+    if (rec.has_orientation) m.final_rotation_error = rec.rot_error;
     if (rec.has_obstacles)
       m.min_clearance = m.min_clearance ? std::min(*m.min_clearance, rec.clearance) : rec.clearance;
     if (static_target) {

@@ -68,14 +68,17 @@ class TrajectoryCsvWriter final : public TrajectorySink<N> {
 
 // The same files for an arm from a file (src/io/chain_outputs.cpp): the columns of a 3-D arm
 // with n joints (t, x, y, z, target_x..z, q1..qn, qd1..qdn, tau1..taun, clearance, mode,
-// sensed_x..z, flags); summary.json with `dof` = n, `robot_file` and `tool`.
+// sensed_x..z, flags, and with an orientation target quat_w..z, target_quat_w..z, rot_error);
+// summary.json with `dof` = n, `robot_file`, `tool` and `final_rotation_error` (null without an
+// orientation target).
 std::string trajectoryCsv(const ChainSimResult& result);
 nlohmann::ordered_json summaryJson(const ChainScenario& scenario, const RunMetrics& metrics);
 nlohmann::ordered_json summaryJson(const ChainScenario& scenario, const ChainSimResult& result);
 
 class ChainTrajectoryCsvWriter final : public ChainTrajectorySink {
  public:
-  ChainTrajectoryCsvWriter(const std::filesystem::path& file, int dof);
+  // `orientation`: the target has one (the pose columns are written).
+  ChainTrajectoryCsvWriter(const std::filesystem::path& file, int dof, bool orientation = false);
   void record(const ChainStepRecord& row) override;
   void close() { file_.close(); }
   long rows() const { return file_.rows(); }
@@ -84,6 +87,7 @@ class ChainTrajectoryCsvWriter final : public ChainTrajectorySink {
  private:
   BufferedCsvFile file_;
   int dof_;
+  bool orientation_;
 };
 
 // About how many bytes trajectory.csv of `rows` rows takes (an upper estimate) [bytes].

@@ -11,7 +11,9 @@
 //   path_xy   spatial arms only: the x–y projection
 //   path_xz   spatial arms only: the x–z projection
 //   time      the thesis' three panels: (a) tool position, (b) joint angles with the joint
-//             limits, (c) actuator torques with the torque limits, against time
+//             limits, (c) actuator torques with the torque limits, against time; a run with
+//             a pose target (a rot_error column, docs/poses.md) gets (d): the position error
+//             and the rotation error against time, on two axes
 //
 // A run that stopped on an error or never reached its target is drawn all the same: the pictures
 // show what there is and say why it ended. Errors (missing or garbled CSV, garbled summary.json,

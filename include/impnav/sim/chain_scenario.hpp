@@ -21,8 +21,9 @@
 
 namespace impnav {
 
-// `controller.orientation`: the gains of the tool frame's orientation (6-D impedance when the
-// target has an orientation). Read and checked; not used by the 3-D controller yet.
+// `controller.orientation` as read: the gains of the tool frame's orientation (6-D impedance when
+// the target has an orientation, docs/poses.md); the controller uses their copy in
+// ChainScenario::controller.orientation.
 struct ChainOrientationGains {
   bool given = false;        // the key was in the file
   double stiffness = 4.0;    // [1/s^2]
@@ -46,12 +47,13 @@ struct ChainScenario {
   Vec3 start_x = Vec3::Zero();  // the start tool point [m]
   Target<3> target;          // `target` (position and motion)
   // `target.orientation` as a unit quaternion (w, x, y, z), base frame; absent: position only.
-  // Read and checked; not used by the 3-D controller yet.
+  // With it the controller holds the full pose (6-D, control/chain_pose_impedance.hpp).
   std::optional<Eigen::Quaterniond> target_orientation;
   std::vector<Obstacle<3>> obstacles;  // `obstacles` (spheres)
 
   // `controller`: stiffness, damping, joint_limit_damping, nullspace {posture, stiffness,
-  // damping}, compensation {gravity, coriolis}.
+  // damping}, orientation {stiffness, damping} (in controller.orientation), compensation
+  // {gravity, coriolis}.
   ChainImpedanceParams controller;
   ChainOrientationGains orientation_gains;  // `controller.orientation`
 

@@ -19,6 +19,7 @@
 
 #include "impnav/control/chain_impedance.hpp"
 #include "impnav/control/navigation.hpp"
+#include "impnav/core/rotation.hpp"
 #include "impnav/sim/chain_scenario.hpp"
 #include "impnav/sim/simulate.hpp"
 
@@ -34,6 +35,11 @@ struct ChainStepRecord {
   Vec3 sensed = Vec3::Zero();           // that closest surface point [m] (when has_obstacles)
   ControlMode mode = ControlMode::impedance;
   std::uint32_t flags = 0;              // StepFlag bits
+  // With an orientation in the target (6-D pose impedance, docs/poses.md):
+  bool has_orientation = false;
+  Quat quat = Quat(1.0, 0.0, 0.0, 0.0);         // tool frame [w, x, y, z] (w ≥ 0), base frame
+  Quat target_quat = Quat(1.0, 0.0, 0.0, 0.0);  // target orientation [w, x, y, z]
+  double rot_error = 0.0;               // angle between them, |log(R_d Rᵀ)| ∈ [0, π] [rad]
 };
 
 class ChainTrajectorySink {

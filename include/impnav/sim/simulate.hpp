@@ -46,6 +46,7 @@ struct RunMetrics {
   bool reached = false;
   std::optional<double> time_to_reach;   // [s]
   double final_error = 0.0;              // [m]
+  std::optional<double> final_rotation_error;  // [rad], arms from files with an orientation target
   std::optional<double> min_clearance;   // [m]
   std::vector<double> max_abs_torque;    // applied, per joint [N m]
   std::vector<double> max_commanded_torque;  // before clipping, per joint [N m]
