@@ -106,50 +106,20 @@ nlohmann::ordered_json summaryJson(const ChainScenario& sc, const RunMetrics& m)
   nlohmann::ordered_json j;
   j["scenario"] = sc.name;
   j["robot"] = sc.robot;
-  j["reached"] = m.reached;
-  j["time_to_reach"] = optJson(m.time_to_reach);
-  j["final_error"] = m.final_error;
-  j["final_rotation_error"] = optJson(m.final_rotation_error);
-  j["min_clearance"] = optJson(m.min_clearance);
-  j["max_abs_torque"] = m.max_abs_torque;
-  j["torque_limit_exceeded"] = m.torque_limit_exceeded;
-  j["max_path_deviation"] = optJson(m.max_path_deviation);
-  j["path_length"] = m.path_length;
-  j["max_joint_limit_excursion"] = m.max_joint_limit_excursion;
-  j["trap_detected"] = m.trap_detected;
-  j["navigation_time"] = m.navigation_time;
-  j["steps"] = m.steps;
-  j["wall_time_s"] = m.wall_time_s;
-  // impnav's additions
-  j["status"] = m.status;
-  if (m.error) {
-    j["error"] = {{"step", m.error->step}, {"time", m.error->time}, {"reason", m.error->reason}};
-  } else {
-    j["error"] = nullptr;
-  }
+  putRunMetrics(j, m, true);
   j["description"] = sc.description;
   j["dof"] = n;
   j["robot_file"] = sc.robot_file;
   j["tool"] = chain.tool_link;
   j["start"] = vecJson<3>(sc.start_x);
   j["start_joints"] = chainVecJson(sc.start_q);
-  nlohmann::ordered_json target;
-  target["position"] = vecJson<3>(sc.target.position);
-  target["motion"] = motionName(sc.target.motion);
-  if (sc.target.motion == TargetMotion::circle) {
-    target["radius"] = sc.target.radius;
-    target["omega"] = sc.target.omega;
-  }
-  if (sc.target.motion == TargetMotion::line) target["velocity"] = vecJson<3>(sc.target.velocity);
+  nlohmann::ordered_json target = targetJson<3>(sc.target);
   if (sc.target_orientation) {
     const Eigen::Quaterniond& qt = *sc.target_orientation;
     target["orientation"] = {{"quaternion", {qt.w(), qt.x(), qt.y(), qt.z()}}};
   }
   j["target"] = target;
-  nlohmann::ordered_json obs = nlohmann::ordered_json::array();
-  for (const Obstacle<3>& o : sc.obstacles)
-    obs.push_back({{"center", vecJson<3>(o.center)}, {"radius", o.radius}});
-  j["obstacles"] = obs;
+  j["obstacles"] = obstaclesJson<3>(sc.obstacles);
   nlohmann::ordered_json limits = nlohmann::ordered_json::array();
   nlohmann::ordered_json tl = nlohmann::ordered_json::array();
   for (int i = 0; i < n; ++i) {
@@ -177,17 +147,10 @@ nlohmann::ordered_json summaryJson(const ChainScenario& sc, const RunMetrics& m)
     ctrl["orientation"] = nullptr;
   ctrl["compensation"] = {{"coriolis", c.coriolis}, {"gravity", c.gravity}};
   j["controller"] = ctrl;
-  j["simulation"] = {{"dt", sc.dt}, {"duration", sc.duration},
-                     {"integrator", std::string(toString(sc.integrator))},
-                     {"record_every", sc.record_every}};
+  j["simulation"] = simulationJson(sc.dt, sc.duration, sc.integrator, sc.record_every);
   j["tolerance"] = sc.tolerance;
   j["rotation_tolerance"] = sc.rotation_tolerance;
-  j["overshoot"] = optJson(m.overshoot);
-  j["max_commanded_torque"] = m.max_commanded_torque;
-  j["max_tracking_error_last_period"] = optJson(m.max_tracking_error_last_period);
-  nlohmann::ordered_json fc;
-  for (int b = 0; b < kFlagCount; ++b) fc[flagName(b)] = m.flag_steps[static_cast<std::size_t>(b)];
-  j["flags_count"] = fc;
+  putLateRunMetrics(j, m);
   return j;
 }
 

@@ -125,43 +125,13 @@ nlohmann::ordered_json summaryJson(const Scenario<N>& sc, const RunMetrics& m) {
   nlohmann::ordered_json j;
   j["scenario"] = sc.name;
   j["robot"] = sc.arm.name;
-  j["reached"] = m.reached;
-  j["time_to_reach"] = optJson(m.time_to_reach);
-  j["final_error"] = m.final_error;
-  j["min_clearance"] = optJson(m.min_clearance);
-  j["max_abs_torque"] = m.max_abs_torque;
-  j["torque_limit_exceeded"] = m.torque_limit_exceeded;
-  j["max_path_deviation"] = optJson(m.max_path_deviation);
-  j["path_length"] = m.path_length;
-  j["max_joint_limit_excursion"] = m.max_joint_limit_excursion;
-  j["trap_detected"] = m.trap_detected;
-  j["navigation_time"] = m.navigation_time;
-  j["steps"] = m.steps;
-  j["wall_time_s"] = m.wall_time_s;
-  // impnav's additions
-  j["status"] = m.status;
-  if (m.error) {
-    j["error"] = {{"step", m.error->step}, {"time", m.error->time}, {"reason", m.error->reason}};
-  } else {
-    j["error"] = nullptr;
-  }
+  putRunMetrics(j, m, false);
   j["description"] = sc.description;
   j["dof"] = N;
   j["start"] = vecJson<N>(sc.start_x);
   j["start_joints"] = vecJson<N>(sc.start_q);
-  nlohmann::ordered_json target;
-  target["position"] = vecJson<N>(sc.target.position);
-  target["motion"] = motionName(sc.target.motion);
-  if (sc.target.motion == TargetMotion::circle) {
-    target["radius"] = sc.target.radius;
-    target["omega"] = sc.target.omega;
-  }
-  if (sc.target.motion == TargetMotion::line) target["velocity"] = vecJson<N>(sc.target.velocity);
-  j["target"] = target;
-  nlohmann::ordered_json obs = nlohmann::ordered_json::array();
-  for (const Obstacle<N>& o : sc.obstacles)
-    obs.push_back({{"center", vecJson<N>(o.center)}, {"radius", o.radius}});
-  j["obstacles"] = obs;
+  j["target"] = targetJson<N>(sc.target);
+  j["obstacles"] = obstaclesJson<N>(sc.obstacles);
   nlohmann::ordered_json limits = nlohmann::ordered_json::array(), tl = nlohmann::ordered_json::array();
   for (int i = 0; i < N; ++i) {
     limits.push_back({sc.arm.q_min[i], sc.arm.q_max[i]});
@@ -194,16 +164,9 @@ nlohmann::ordered_json summaryJson(const Scenario<N>& sc, const RunMetrics& m) {
       {"gravity", c.compensation.gravity},
       {"friction", c.compensation.friction}};
   j["controller"] = ctrl;
-  j["simulation"] = {{"dt", sc.dt}, {"duration", sc.duration},
-                     {"integrator", std::string(toString(sc.integrator))},
-                     {"record_every", sc.record_every}};
+  j["simulation"] = simulationJson(sc.dt, sc.duration, sc.integrator, sc.record_every);
   j["tolerance"] = sc.tolerance;
-  j["overshoot"] = optJson(m.overshoot);
-  j["max_commanded_torque"] = m.max_commanded_torque;
-  j["max_tracking_error_last_period"] = optJson(m.max_tracking_error_last_period);
-  nlohmann::ordered_json fc;
-  for (int b = 0; b < kFlagCount; ++b) fc[flagName(b)] = m.flag_steps[b];
-  j["flags_count"] = fc;
+  putLateRunMetrics(j, m);
   return j;
 }
 
