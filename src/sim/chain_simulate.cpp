@@ -205,26 +205,10 @@ RunMetrics simulate(const ChainScenario& sc, ChainTrajectorySink& sink, const Si
   m.max_abs_torque.assign(static_cast<std::size_t>(n), 0.0);
   m.max_commanded_torque.assign(static_cast<std::size_t>(n), 0.0);
 
-  const bool static_target = sc.target.motion == TargetMotion::fixed;
-  const Vec3 start_x = sc.start_x;
-  const Vec3 goal = sc.target.position;
-  const double approach = (goal - start_x).norm();
-  const Vec3 axis = approach > 0.0 ? Vec3((goal - start_x) / approach) : Vec3::Zero();
-  if (static_target) {
-    m.max_path_deviation = 0.0;
-    m.overshoot = 0.0;
-  }
-  double window = 2.0;
-  if (sc.target.motion == TargetMotion::circle && sc.target.omega != 0.0)
-    window = 2.0 * kPi / std::abs(sc.target.omega);
-  const double window_start = static_cast<double>(n_steps) * sc.dt - window;
-  if (!static_target) m.max_tracking_error_last_period = 0.0;
+  PathMetrics<3> path(sc.target, sc.start_x, sc.dt, n_steps, m);
 
   ChainLoop loop = makeChainLoop(sc);
   ChainStepRecord rec;
-  bool inside = false;
-  double inside_since = 0.0;
-  Vec3 x_prev = start_x;
   const long progress_every = std::max(1L, n_steps / 200);
   const std::string hint = blowUpHint(sc.target);
 
@@ -253,24 +237,10 @@ RunMetrics simulate(const ChainScenario& sc, ChainTrajectorySink& sink, const Si
     const double err = (x - rec.target).norm();
     // "reached" needs both tolerances when the target has an orientation
     const bool pose_ok = !rec.has_orientation || rec.rot_error <= sc.rotation_tolerance;
-    if (err <= sc.tolerance && pose_ok) {
-      if (!inside) inside_since = t;
-      inside = true;
-    } else {
-      inside = false;
-    }
-    m.final_error = err;
+    path.observe(x, err, err <= sc.tolerance && pose_ok, t, m);
     if (rec.has_orientation) m.final_rotation_error = rec.rot_error;
     if (rec.has_obstacles)
       m.min_clearance = m.min_clearance ? std::min(*m.min_clearance, rec.clearance) : rec.clearance;
-    if (static_target) {
-      m.max_path_deviation = std::max(*m.max_path_deviation, segmentDistance<3>(x, start_x, goal));
-      m.overshoot = std::max(*m.overshoot, (x - start_x).dot(axis) - approach);
-    } else if (t >= window_start - 1e-12) {
-      m.max_tracking_error_last_period = std::max(*m.max_tracking_error_last_period, err);
-    }
-    m.path_length += (x - x_prev).norm();
-    x_prev = x;
 
     if (k % every == 0 || k == n_steps || clamped) sink.record(rec);
     if (k == n_steps || clamped) break;
@@ -290,9 +260,7 @@ RunMetrics simulate(const ChainScenario& sc, ChainTrajectorySink& sink, const Si
       break;
     }
   }
-  m.reached = inside && m.status == 0;
-  if (m.reached) m.time_to_reach = inside_since;
-  if (m.overshoot) m.overshoot = std::max(*m.overshoot, 0.0);
+  path.finish(m);
   m.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (progress && !m.stopped) progress(1.0);

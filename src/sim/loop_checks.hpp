@@ -66,4 +66,67 @@ inline long stepCount(double duration, double dt) {
   return std::max(1L, std::lround(duration / dt));
 }
 
+// The metrics of the tool point's path (docs/outputs.md): when it came within the tolerances to
+// stay, the final error, the deviation from the straight start-goal segment and the overshoot
+// along it (fixed target), the worst tracking error over the last period (moving target: one
+// circle period, else 2 s) and the path length. observe() each recorded state, finish() once.
+template <int N>
+class PathMetrics {
+ public:
+  PathMetrics(const Target<N>& target, const Vec<N>& start_x, double dt, long n_steps, RunMetrics& m)
+      : static_target_(target.motion == TargetMotion::fixed),
+        start_x_(start_x),
+        goal_(target.position),
+        approach_((goal_ - start_x).norm()),
+        axis_(approach_ > 0.0 ? Vec<N>((goal_ - start_x) / approach_) : Vec<N>::Zero()),
+        x_prev_(start_x) {
+    if (static_target_) {
+      m.max_path_deviation = 0.0;
+      m.overshoot = 0.0;
+    }
+    double window = 2.0;
+    if (target.motion == TargetMotion::circle && target.omega != 0.0)
+      window = 2.0 * kPi / std::abs(target.omega);
+    window_start_ = static_cast<double>(n_steps) * dt - window;
+    if (!static_target_) m.max_tracking_error_last_period = 0.0;
+  }
+
+  // The tool at `x` [m], `err` from the target [m], `within` every tolerance, at time t [s].
+  void observe(const Vec<N>& x, double err, bool within, double t, RunMetrics& m) {
+    if (within) {
+      if (!inside_) inside_since_ = t;
+      inside_ = true;
+    } else {
+      inside_ = false;
+    }
+    m.final_error = err;
+    if (static_target_) {
+      m.max_path_deviation =
+          std::max(*m.max_path_deviation, segmentDistance<N>(x, start_x_, goal_));
+      m.overshoot = std::max(*m.overshoot, (x - start_x_).dot(axis_) - approach_);
+    } else if (t >= window_start_ - 1e-12) {
+      m.max_tracking_error_last_period = std::max(*m.max_tracking_error_last_period, err);
+    }
+    m.path_length += (x - x_prev_).norm();
+    x_prev_ = x;
+  }
+
+  // Reached: within the tolerances at the end of a run that did not fail.
+  void finish(RunMetrics& m) const {
+    m.reached = inside_ && m.status == 0;
+    if (m.reached) m.time_to_reach = inside_since_;
+    if (m.overshoot) m.overshoot = std::max(*m.overshoot, 0.0);
+  }
+
+ private:
+  bool static_target_;
+  Vec<N> start_x_, goal_;
+  double approach_;
+  Vec<N> axis_;
+  double window_start_ = 0.0;
+  bool inside_ = false;
+  double inside_since_ = 0.0;
+  Vec<N> x_prev_;
+};
+
 }  // namespace impnav::sim_detail

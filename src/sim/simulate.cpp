@@ -61,28 +61,12 @@ RunMetrics simulate(const Scenario<N>& sc, TrajectorySink<N>& sink, const SimOpt
   m.max_abs_torque.assign(N, 0.0);
   m.max_commanded_torque.assign(N, 0.0);
 
-  const bool static_target = sc.target.motion == TargetMotion::fixed;
-  const Vec<N> start_x = sc.start_x;
-  const Vec<N> goal = sc.target.position;
-  const double approach = (goal - start_x).norm();
-  const Vec<N> axis = approach > 0.0 ? Vec<N>((goal - start_x) / approach) : Vec<N>::Zero();
-  if (static_target) {
-    m.max_path_deviation = 0.0;
-    m.overshoot = 0.0;
-  }
-  double window = 2.0;
-  if (sc.target.motion == TargetMotion::circle && sc.target.omega != 0.0)
-    window = 2.0 * kPi / std::abs(sc.target.omega);
-  const double window_start = static_cast<double>(n_steps) * sc.dt - window;
-  if (!static_target) m.max_tracking_error_last_period = 0.0;
+  PathMetrics<N> path(sc.target, sc.start_x, sc.dt, n_steps, m);
 
   PlantState<N> state;
   state.q = sc.start_q;
   ControlState<N> cstate;
   ArmTerms<N> terms;
-  bool inside = false;
-  double inside_since = 0.0;
-  Vec<N> x_prev = start_x;
   const long progress_every = std::max(1L, n_steps / 200);
   const std::string hint = blowUpHint(sc.target);
 
@@ -116,24 +100,10 @@ RunMetrics simulate(const Scenario<N>& sc, TrajectorySink<N>& sink, const SimOpt
     // Metrics of this state.
     const Vec<N>& x = out.x;
     const double err = (x - out.target).norm();
-    if (err <= sc.tolerance) {
-      if (!inside) inside_since = t;
-      inside = true;
-    } else {
-      inside = false;
-    }
-    m.final_error = err;
+    path.observe(x, err, err <= sc.tolerance, t, m);
     if (out.sensed.valid)
       m.min_clearance = m.min_clearance ? std::min(*m.min_clearance, out.sensed.distance)
                                         : out.sensed.distance;
-    if (static_target) {
-      m.max_path_deviation = std::max(*m.max_path_deviation, segmentDistance<N>(x, start_x, goal));
-      m.overshoot = std::max(*m.overshoot, (x - start_x).dot(axis) - approach);
-    } else if (t >= window_start - 1e-12) {
-      m.max_tracking_error_last_period = std::max(*m.max_tracking_error_last_period, err);
-    }
-    m.path_length += (x - x_prev).norm();
-    x_prev = x;
     if (out.mode == ControlMode::navigation && k < n_steps && !clamped) m.navigation_time += sc.dt;
 
     if (k % every == 0 || k == n_steps || clamped) {
@@ -171,9 +141,7 @@ RunMetrics simulate(const Scenario<N>& sc, TrajectorySink<N>& sink, const SimOpt
     }
   }
   m.trap_detected = cstate.nav.trap_detected;
-  m.reached = inside && m.status == 0;
-  if (m.reached) m.time_to_reach = inside_since;
-  if (m.overshoot) m.overshoot = std::max(*m.overshoot, 0.0);
+  path.finish(m);
   m.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (progress && !m.stopped) progress(1.0);
