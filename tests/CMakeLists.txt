@@ -60,8 +60,9 @@ add_test(NAME report_browser
 set_tests_properties(report_browser PROPERTIES FIXTURES_REQUIRED report_browser TIMEOUT 300)
 
 # The 3-D views (view.html, docs/report.md) in the same browser, with software WebGL: `impnav run`
-# writes a thesis elbow3 run around a sphere, a planar2 run around a circle and a planar2 run
-# after a moving target (the viewer bundle comes from view/, built by scripts/setup.sh), and
+# writes a thesis elbow3 run around a sphere, a planar2 run around a circle, a planar2 run
+# after a moving target, and two Panda runs (arms from files, drawn as their collision shapes: a
+# reach and a pose) (the viewer bundle comes from view/, built by scripts/setup.sh), and
 # check_view.mjs opens each one.
 # (not under browser/: the report fixture empties that folder first)
 set(IMPNAV_VIEW_RUNS ${CMAKE_CURRENT_BINARY_DIR}/browser_views)
@@ -69,7 +70,9 @@ add_test(NAME view_browser_fixture
   COMMAND impnav_cli run --quiet --out ${IMPNAV_VIEW_RUNS}
     ${PROJECT_SOURCE_DIR}/scenarios/thesis/fig4_3_4.yaml
     ${PROJECT_SOURCE_DIR}/scenarios/thesis/fig4_2_2.yaml
-    ${PROJECT_SOURCE_DIR}/scenarios/thesis/fig3_5_3.yaml)
+    ${PROJECT_SOURCE_DIR}/scenarios/thesis/fig3_5_3.yaml
+    ${PROJECT_SOURCE_DIR}/scenarios/examples/15_panda_reach.yaml
+    ${PROJECT_SOURCE_DIR}/scenarios/examples/17_panda_pose.yaml)
 set_tests_properties(view_browser_fixture PROPERTIES FIXTURES_SETUP view_browser TIMEOUT 300)
 # ... and synthesized runs with every obstacle shape the page draws, moving ones among them.
 add_executable(impnav_view_fixture ${CMAKE_CURRENT_SOURCE_DIR}/browser/make_views.cpp)
@@ -84,6 +87,7 @@ add_test(NAME view_browser
   COMMAND ${IMPNAV_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_view.mjs
     ${IMPNAV_VIEW_RUNS}/fig4_3_4/view.html ${IMPNAV_VIEW_RUNS}/fig4_2_2/view.html
     ${IMPNAV_VIEW_RUNS}/fig3_5_3/view.html
+    ${IMPNAV_VIEW_RUNS}/15_panda_reach/view.html ${IMPNAV_VIEW_RUNS}/17_panda_pose/view.html
     ${CMAKE_CURRENT_BINARY_DIR}/browser_shapes/shapes_spatial/view.html
     ${CMAKE_CURRENT_BINARY_DIR}/browser_shapes/shapes_planar/view.html
     --screenshot-dir ${IMPNAV_VIEW_RUNS})

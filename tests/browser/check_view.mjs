@@ -3,7 +3,8 @@
 // warning and raised no exception, requested nothing but itself, drew the scene (the WebGL
 // canvas has enough pixels that are not the background) at #t=0, drew something else at
 // #t=END (the arm moved), shows another picture from the top (a spatial run's camera presets),
-// and plays (the time advances after a click on Play).
+// and plays (the time advances after a click on Play). A view of an arm from a file must draw
+// every one of its link shapes (the collision geometry).
 //
 //   node check_view.mjs RUN/view.html... [--screenshot-dir DIR [--at SECONDS]] [--width PX]
 //                       [--height PX]
@@ -122,6 +123,11 @@ async function checkView(view, name, page) {
     return;
   }
   if (state.time !== 0) say(`#t=0 shows t = ${state.time}`);
+  const links = await page.evaluate(() => {
+    const d = JSON.parse(document.getElementById('impnav-run').textContent);
+    return d.links ? d.links.length : 0;
+  });
+  if (state.links !== links) say(`${state.links} link shapes drawn of the run's ${links}`);
   await decoder.evaluate(() => { window.previousPixels = null; });
   const start = await capture(page);
   if (start.error) say(start.error);
@@ -175,6 +181,7 @@ async function checkView(view, name, page) {
   const meta = await page.evaluate(() => ({ frames: window.impnavView.frames,
                                             title: document.title }));
   console.log(`check_view: ${name}: "${meta.title}", ${meta.frames} frames, ` +
+              (links ? `${links} link shapes, ` : '') +
               `${(fs.statSync(view).size / 1e6).toFixed(2)} MB; pixels drawn ${start.drawn} ` +
               `at t=0, ${last.drawn} at t=${end}, ${last.changed} changed`);
   }

@@ -398,7 +398,13 @@ TEST(ViewWrite, BadRunFoldersSayWhatIsWrongAndWriteNothing) {
   s["robot"] = "panda";
   std::ofstream(panda / "summary.json") << s.dump();
   e = errorOf([&] { writeView(panda, o); });
-  EXPECT_NE(e.find("no arm model for robot 'panda'"), std::string::npos) << e;
+  // ... a bundled arm's name on a 3-joint run: the Panda's chain has 7 joints.
+  EXPECT_NE(e.find("3 joint columns, but the arm of"), std::string::npos) << e;
+  EXPECT_NE(e.find("does not belong to that arm"), std::string::npos) << e;
+  s["robot"] = "scara";
+  std::ofstream(panda / "summary.json", std::ios::trunc) << s.dump();
+  e = errorOf([&] { writeView(panda, o); });
+  EXPECT_NE(e.find("no arm model for robot 'scara'"), std::string::npos) << e;
 
   // No viewer script: nothing written.
   ViewOptions none;

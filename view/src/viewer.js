@@ -12,28 +12,21 @@
 //   pairs[F]     closest-point pairs acting in that frame: [ax, ay(, az), bx, by(, bz), ...]
 //   obstacles    [{type: sphere|box|capsule|cylinder|plane, ...parameters, velocity?}]
 //   tool_quat[F*4], target_quat[F*4]  optional: orientations [w, x, y, z] (poses)
+//   links        optional (arms from files): the collision shapes, each in its body's frame:
+//                {type: sphere|capsule|cylinder|box, body (-1: the base), link, ...parameters}
+//   link_bodies[B], body_pose[F*B*7]  with links: the bodies that carry shapes and each one's
+//                pose per frame, [x, y, z, qw, qx, qy, qz] (base frame)
 //   start, range (repulsion range R or null), name, description, robot, status, error,
 //   reached, time_to_reach, min_clearance, final_error
 //
 // The page plays the run; `#t=SECONDS` in the address shows that instant, paused. For tests,
-// window.impnavView tells what is shown (ready, time, duration) and document.body gets
-// data-ready="1" once the first picture is drawn.
+// window.impnavView tells what is shown (ready, time, duration, frames, links: the link shapes
+// drawn of an arm from a file) and document.body gets data-ready="1" once the first picture is
+// drawn.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
-const COLOURS = {
-  background: 0xf4f5f7,
-  link: 0x1f4e8c,
-  joint: 0x0b2545,
-  tool: 0x1f77b4,
-  pathAhead: 0x9fb9d8,
-  pathDone: 0x1f77b4,
-  target: 0xd62728,
-  start: 0x2ca02c,
-  obstacle: 0x8a8f98,
-  pair: 0xff7f0e,
-  range: 0xb0b4ba,
-};
+import { COLOURS, buildObstacle, linkMesh, linkReach, v3 } from './shapes.js';
 
 const CSS = `
 html, body { margin: 0; height: 100%; overflow: hidden; font: 13px/1.35 system-ui, sans-serif;
@@ -84,6 +77,9 @@ class RunData {
       throw new Error('view data: array lengths do not match frames/points');
     this.t0 = this.t[0];
     this.t1 = this.t[this.frames - 1];
+    this.bodies = d.links ? d.link_bodies.length : 0;
+    if (d.links && d.body_pose.length !== this.frames * this.bodies * 7)
+      throw new Error('view data: body_pose does not have 7 numbers per body and frame');
   }
   vec(arr, k) {  // the k-th point of a dim-packed array as a 3-vector
     const o = k * this.dim;
@@ -109,6 +105,19 @@ class RunData {
   armPoint(i, w, k) { return this.lerp(this.d.arm, this.points, i, w, k); }
   target(i, w) { return this.lerp(this.d.target, 1, i, w, 0); }
   tool(i) { return this.vec(this.d.arm, i * this.points + this.points - 1); }
+  // Body k's pose (k-th of link_bodies) between frames i and i+1: position lerped, rotation
+  // slerped.
+  bodyPose(i, w, k, position, quaternion) {
+    const a = this.d.body_pose;
+    const at = (f) => (f * this.bodies + k) * 7;
+    const o = at(i);
+    position.set(a[o], a[o + 1], a[o + 2]);
+    quaternion.set(a[o + 4], a[o + 5], a[o + 6], a[o + 3]);
+    if (w === 0 || i + 1 >= this.frames) return;
+    const p = at(i + 1);
+    position.lerp(new THREE.Vector3(a[p], a[p + 1], a[p + 2]), w);
+    quaternion.slerp(new THREE.Quaternion(a[p + 4], a[p + 5], a[p + 6], a[p + 3]), w);
+  }
   // Orientation [w, x, y, z] per frame (poses: tool_quat, target_quat), slerped; null if none.
   quat(name, i, w) {
     const a = this.d[name];
@@ -117,107 +126,6 @@ class RunData {
     const qa = q(i);
     return w === 0 || i + 1 >= this.frames ? qa : qa.slerp(q(i + 1), w);
   }
-}
-
-// ---------------------------------------------------------------------------------------------
-// Obstacles: one builder per shape type; `update(t)` moves the moving ones.
-
-function obstacleMaterial() {
-  return new THREE.MeshLambertMaterial({ color: COLOURS.obstacle, transparent: true,
-                                         opacity: 0.55, depthWrite: false,
-                                         side: THREE.DoubleSide });
-}
-
-function v3(a) { return new THREE.Vector3(a[0], a[1], a.length > 2 ? a[2] : 0); }
-
-function buildObstacle(o, planar, sceneSize, range) {
-  const group = new THREE.Group();
-  const mat = obstacleMaterial();
-  const edges = new THREE.LineBasicMaterial({ color: 0x5f646b });
-  let mesh = null;
-  let origin = new THREE.Vector3();
-  switch (o.type) {
-    case 'sphere': {
-      origin = v3(o.center);
-      if (planar) {
-        mesh = new THREE.Mesh(new THREE.CircleGeometry(o.radius, 64), mat);
-        group.add(new THREE.LineLoop(circlePoints(o.radius), edges));
-        if (range) {
-          const ring = new THREE.LineLoop(circlePoints(o.radius + range),
-                                          new THREE.LineDashedMaterial({ color: COLOURS.range,
-                                                                         dashSize: range / 4,
-                                                                         gapSize: range / 4 }));
-          ring.computeLineDistances();
-          group.add(ring);
-        }
-      } else {
-        mesh = new THREE.Mesh(new THREE.SphereGeometry(o.radius, 32, 20), mat);
-        group.add(new THREE.LineSegments(
-          new THREE.WireframeGeometry(new THREE.SphereGeometry(o.radius, 12, 8)),
-          new THREE.LineBasicMaterial({ color: 0x6b7078, transparent: true, opacity: 0.35 })));
-      }
-      break;
-    }
-    case 'box': {
-      origin = v3(o.center);
-      const g = new THREE.BoxGeometry(o.size[0], o.size[1], o.size[2]);
-      mesh = new THREE.Mesh(g, mat);
-      group.add(new THREE.LineSegments(new THREE.EdgesGeometry(g), edges));
-      if (o.quaternion) {  // [w, x, y, z]
-        const q = o.quaternion;
-        group.quaternion.set(q[1], q[2], q[3], q[0]);
-      }
-      break;
-    }
-    case 'capsule': {
-      const a = v3(o.from), b = v3(o.to);
-      origin = a.clone().add(b).multiplyScalar(0.5);
-      const len = a.distanceTo(b);
-      mesh = new THREE.Mesh(new THREE.CapsuleGeometry(o.radius, len, 8, 24), mat);
-      group.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0),
-                                          b.clone().sub(a).normalize());
-      break;
-    }
-    case 'cylinder': {
-      origin = v3(o.center);
-      const g = new THREE.CylinderGeometry(o.radius, o.radius, o.height, 32);
-      mesh = new THREE.Mesh(g, mat);
-      group.add(new THREE.LineSegments(new THREE.EdgesGeometry(g, 30), edges));
-      group.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), v3(o.axis).normalize());
-      break;
-    }
-    case 'plane': {
-      origin = v3(o.point);
-      const s = 2 * sceneSize;
-      const g = new THREE.PlaneGeometry(s, s);
-      mesh = new THREE.Mesh(g, new THREE.MeshLambertMaterial({
-        color: COLOURS.obstacle, transparent: true, opacity: 0.3, depthWrite: false,
-        side: THREE.DoubleSide }));
-      group.add(new THREE.LineSegments(new THREE.EdgesGeometry(g), edges));
-      group.quaternion.setFromUnitVectors(new THREE.Vector3(0, 0, 1), v3(o.normal).normalize());
-      break;
-    }
-    default:
-      return null;  // a shape this page does not know: listed in the info box instead
-  }
-  if (mesh) group.add(mesh);
-  group.position.copy(origin);
-  const velocity = o.velocity ? v3(o.velocity) : null;
-  return {
-    object: group,
-    update(t) {
-      if (velocity) group.position.copy(origin).addScaledVector(velocity, t);
-    },
-  };
-}
-
-function circlePoints(r) {
-  const pts = [];
-  for (let k = 0; k < 96; ++k) {
-    const a = (2 * Math.PI * k) / 96;
-    pts.push(new THREE.Vector3(r * Math.cos(a), r * Math.sin(a), 0));
-  }
-  return new THREE.BufferGeometry().setFromPoints(pts);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -240,6 +148,18 @@ class Viewer {
         const c = v3(o.center);
         box.expandByPoint(c.clone().addScalar(o.radius)).expandByPoint(c.clone().addScalar(-o.radius));
       }
+    if (d.links) {  // the arm's shapes around each body's path
+      const reach = new Map();
+      for (const s of d.links) reach.set(s.body, Math.max(reach.get(s.body) || 0, linkReach(s)));
+      const p = new THREE.Vector3(), q = new THREE.Quaternion();
+      const stride = Math.max(1, Math.floor(data.frames / 200));
+      for (let i = 0; i < data.frames; i += stride)
+        d.link_bodies.forEach((b, k) => {
+          data.bodyPose(i, 0, k, p, q);
+          box.expandByPoint(p.clone().addScalar(reach.get(b))).expandByPoint(
+            p.clone().addScalar(-reach.get(b)));
+        });
+    }
     const size = Math.max(box.getSize(new THREE.Vector3()).length(), 0.1);
     const centre = box.getCenter(new THREE.Vector3());
     this.size = size;
@@ -261,7 +181,9 @@ class Viewer {
       this.camera.position.set(centre.x, centre.y, size * 1.6);
     } else {
       this.camera.up.set(0, 0, 1);
-      this.camera.position.set(centre.x + size * 0.75, centre.y - size * 1.1, centre.z + size * 0.7);
+      const k = d.links ? 0.75 : 1;  // an arm from a file: its extent is the arm's own, closer
+      this.camera.position.set(centre.x + k * size * 0.75, centre.y - k * size * 1.1,
+                               centre.z + k * size * 0.7);
     }
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.target.copy(centre);
@@ -339,8 +261,9 @@ class Viewer {
     this.targetDot = dot(COLOURS.target, rad * 1.3);
     this.scene.add(this.targetDot);
     // Poses: the tool's and the target's frames (x red, y green, z blue).
-    this.toolFrame = d.tool_quat ? new THREE.AxesHelper(this.size * 0.06) : null;
-    this.targetFrame = d.target_quat ? new THREE.AxesHelper(this.size * 0.08) : null;
+    const axes = d.links ? 0.1 : 0.06;  // an arm from a file: the frames show past the hand
+    this.toolFrame = d.tool_quat ? new THREE.AxesHelper(this.size * axes) : null;
+    this.targetFrame = d.target_quat ? new THREE.AxesHelper(this.size * axes * 1.3) : null;
     for (const f of [this.toolFrame, this.targetFrame]) if (f) this.scene.add(f);
 
     // The target's path when it moves (dashed).
@@ -363,6 +286,10 @@ class Viewer {
   }
 
   addArm() {
+    if (this.run.d.links) {
+      this.addLinks();
+      return;
+    }
     const r = this.run;
     const thick = this.size * 0.006;
     this.links = [];
@@ -386,6 +313,36 @@ class Viewer {
       this.joints.push(m);
       this.scene.add(m);
     }
+  }
+
+  // An arm from a file: its collision shapes, one group per body that carries shapes (posed per
+  // frame), the base's shapes fixed; a dot at the tool point.
+  addLinks() {
+    const d = this.run.d;
+    // See-through, so that the tool point, the target and the path inside the hand show.
+    const material = new THREE.MeshLambertMaterial({ color: COLOURS.linkShape, transparent: true,
+                                                     opacity: 0.6, depthWrite: false });
+    const base = new THREE.Group();
+    this.scene.add(base);
+    this.bodyGroups = d.link_bodies.map(() => {
+      const g = new THREE.Group();
+      this.scene.add(g);
+      return g;
+    });
+    this.linkMeshes = 0;
+    for (const s of d.links) {
+      const mesh = linkMesh(s, material);
+      if (!mesh) {
+        this.unknownLinks = (this.unknownLinks || 0) + 1;
+        continue;
+      }
+      const k = d.link_bodies.indexOf(s.body);
+      (s.body < 0 || k < 0 ? base : this.bodyGroups[k]).add(mesh);
+      ++this.linkMeshes;
+    }
+    this.toolDot = new THREE.Mesh(new THREE.SphereGeometry(this.size * 0.008, 20, 14),
+                                  new THREE.MeshLambertMaterial({ color: COLOURS.tool }));
+    this.scene.add(this.toolDot);
   }
 
   // Camera presets: the initial view, or along an axis (top: down z, front: along +y, side:
@@ -430,8 +387,12 @@ class Viewer {
     const up = new THREE.Vector3(0, 1, 0);
     const pts = [];
     for (let k = 0; k < r.points; ++k) pts.push(r.armPoint(i, w, k));
-    for (let k = 0; k < r.points; ++k) this.joints[k].position.copy(pts[k]);
-    for (let k = 0; k + 1 < r.points; ++k) {
+    if (this.bodyGroups) {
+      this.bodyGroups.forEach((g, k) => r.bodyPose(i, w, k, g.position, g.quaternion));
+      this.toolDot.position.copy(pts[r.points - 1]);
+    }
+    for (let k = 0; this.joints && k < r.points; ++k) this.joints[k].position.copy(pts[k]);
+    for (let k = 0; this.links && k + 1 < r.points; ++k) {
       const m = this.links[k];
       const dir = pts[k + 1].clone().sub(pts[k]);
       const len = dir.length();
@@ -485,7 +446,7 @@ function hashTime() {
 }
 
 function main() {
-  const state = { ready: false, time: 0, duration: 0, error: null, frames: 0 };
+  const state = { ready: false, time: 0, duration: 0, error: null, frames: 0, links: 0 };
   window.impnavView = state;
   const style = document.createElement('style');
   style.textContent = CSS;
@@ -500,6 +461,7 @@ function main() {
   const host = el('div', { id: 'view' });
   document.body.appendChild(host);
   const viewer = new Viewer(run, host);
+  state.links = viewer.linkMeshes || 0;
 
   // Info box.
   const info = el('div', { id: 'info' });
@@ -520,6 +482,9 @@ function main() {
   if (d.error)
     info.appendChild(el('p', { class: 'bad' },
                         `stopped at t = ${fmt(d.error.time, 3)} s: ${d.error.reason}`));
+  if (viewer.unknownLinks)
+    info.appendChild(el('p', { class: 'bad' },
+                        `not drawn: ${viewer.unknownLinks} link shapes of an unknown type`));
   if (viewer.unknownShapes.length)
     info.appendChild(el('p', { class: 'bad' },
                         `not drawn (unknown shape): ${viewer.unknownShapes.join(', ')}`));
@@ -531,11 +496,15 @@ function main() {
     s.append(i, text);
     legend.appendChild(s);
   };
-  item(COLOURS.link, 'arm');
+  item(d.links ? COLOURS.linkShape : COLOURS.link, d.links ? 'arm (collision shapes)' : 'arm');
   item(COLOURS.pathDone, 'tool path');
   item(COLOURS.start, 'start');
   item(COLOURS.target, 'target');
   if (d.obstacles.length) item(COLOURS.obstacle, 'obstacle');
+  if (d.tool_quat || d.target_quat) {
+    const s = el('span', {}, 'frames: tool, target (larger): x red, y green, z blue');
+    legend.appendChild(s);
+  }
   if (d.pairs.some((p) => p && p.length)) item(COLOURS.pair, 'closest points (field acting)');
   info.appendChild(legend);
   document.body.appendChild(info);

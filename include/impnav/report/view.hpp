@@ -4,12 +4,15 @@
 // The page is the viewer script (view/dist/viewer.js: three.js and view/src/viewer.js bundled by
 // `npm run build` in view/) inlined next to the run's data, which are read from the run folder
 // alone: trajectory.csv (docs/outputs.md) and, when there, summary.json (robot, obstacles,
-// repulsion range, outcome). The arm is drawn as its chain of joint points, computed per frame
-// with the model's forward kinematics (model/kinematics.hpp) from the recorded joint angles.
+// repulsion range, outcome). A thesis arm (planar2, elbow3) is drawn as its chain of joint
+// points, computed per frame with the model's forward kinematics (model/kinematics.hpp) from the
+// recorded joint angles; an arm from a file (robot: {model: panda|ur5e} or {file: ...}) as its
+// collision shapes (model/chain_shapes.hpp), each body's pose computed per frame with the chain's
+// kinematics (model/chain_kinematics.hpp) from the file summary.json names (robot_file, tool).
 //
-// Strict like the plots: a missing folder or trajectory.csv, a garbled row, an unknown robot or
-// joint angles that do not give the recorded tool points throw impnav::Error("FILE[:LINE]:
-// reason"), and nothing is written.
+// Strict like the plots: a missing folder or trajectory.csv, a garbled row, an unknown robot, a
+// robot_file that cannot be read or joint angles that do not give the recorded tool points throw
+// impnav::Error("FILE[:LINE]: reason"), and nothing is written.
 #pragma once
 
 #include <cstddef>
@@ -39,12 +42,17 @@ std::vector<std::size_t> decimateRows(const std::vector<double>& t, double inter
 // kept frames' times, chain points, targets, clearances, modes and closest-point pairs (and the
 // tool's and the target's orientations when trajectory.csv has quat_* columns), the
 // obstacles as a shape list ({"type": "sphere", "center", "radius", "velocity"?}, ...), the start
-// and the outcome. Reads RUN_DIR/trajectory.csv and RUN_DIR/summary.json (optional).
+// and the outcome; for an arm from a file also its collision shapes in their body frames
+// ("links"), the bodies that carry them ("link_bodies") and their poses per frame ("body_pose":
+// [x, y, z, qw, qx, qy, qz] each), the pairs then being every link shape's closest points to every
+// obstacle within the repulsion range (geometry::signedDistance). Reads RUN_DIR/trajectory.csv
+// and RUN_DIR/summary.json (optional for the thesis arms; an arm from a file needs it).
 struct ViewData {
   nlohmann::ordered_json json;
   std::size_t rows = 0;    // data rows of trajectory.csv
   std::size_t frames = 0;  // kept
   int points = 0;          // chain points per frame (base, joints, tool point)
+  int links = 0;           // collision shapes drawn (arms from files; 0 for the thesis arms)
 };
 ViewData loadViewData(const std::filesystem::path& run_dir, const ViewOptions& options = {});
 
