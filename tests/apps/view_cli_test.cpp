@@ -72,5 +72,33 @@ TEST(ViewCli, RunWritesTheViewOrWarnsOnce) {
   EXPECT_FALSE(fs::exists(root / "without/fig4_2_2/view.html"));
 }
 
+// An arm from a file: `impnav run` writes its view (no warning), `impnav view` refreshes it, and
+// the page carries the arm's collision shapes.
+TEST(ViewCli, ChainRunsGetTheirViewToo) {
+  const fs::path root = tmpDir("chain");
+  const fs::path script = root / "viewer.js";
+  std::ofstream(script) << "/* viewer */";
+  const fs::path scenario = root / "panda_short.yaml";
+  std::ofstream(scenario) << "robot: {model: panda}\n"
+                             "start: {joints: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]}\n"
+                             "target: [0.45, 0.15, 0.40]\n"
+                             "simulation: {dt: 0.002, duration: 0.1}\n";
+  const std::string env = "IMPNAV_VIEWER='" + script.string() + "'";
+  testing::CliRun r = cli(env, fmt::format("run --quiet '{}' --out '{}'", scenario.string(),
+                                           (root / "out").string()));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("no 3-D view"), std::string::npos) << r.output;
+  const fs::path page = root / "out/panda_short/view.html";
+  ASSERT_TRUE(fs::exists(page)) << r.output;
+  EXPECT_NE(testing::slurp(page).find("\"link_bodies\":"), std::string::npos);
+
+  fs::remove(page);
+  r = cli(env, fmt::format("view '{}'", (root / "out/panda_short").string()));
+  EXPECT_EQ(r.status, 0) << r.output;
+  // 0.1 s at dt 0.002: 51 rows, a frame every 0.02 s
+  EXPECT_NE(r.output.find("view.html: 6 of 51 rows"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(page));
+}
+
 }  // namespace
 }  // namespace impnav
