@@ -61,9 +61,9 @@ set_tests_properties(report_browser PROPERTIES FIXTURES_REQUIRED report_browser 
 
 # The 3-D views (view.html, docs/report.md) in the same browser, with software WebGL: `impnav run`
 # writes a thesis elbow3 run around a sphere, a planar2 run around a circle, a planar2 run
-# after a moving target, and two Panda runs (arms from files, drawn as their collision shapes: a
-# reach and a pose) (the viewer bundle comes from view/, built by scripts/setup.sh), and
-# check_view.mjs opens each one.
+# after a moving target, and a Panda run to a pose (an arm from a file, drawn as its collision
+# shapes) (the viewer bundle comes from view/, built by scripts/setup.sh), and check_view.mjs
+# opens each one.
 # (not under browser/: the report fixture empties that folder first)
 set(IMPNAV_VIEW_RUNS ${CMAKE_CURRENT_BINARY_DIR}/browser_views)
 add_test(NAME view_browser_fixture
@@ -71,10 +71,10 @@ add_test(NAME view_browser_fixture
     ${PROJECT_SOURCE_DIR}/scenarios/thesis/fig4_3_4.yaml
     ${PROJECT_SOURCE_DIR}/scenarios/thesis/fig4_2_2.yaml
     ${PROJECT_SOURCE_DIR}/scenarios/thesis/fig3_5_3.yaml
-    ${PROJECT_SOURCE_DIR}/scenarios/examples/15_panda_reach.yaml
     ${PROJECT_SOURCE_DIR}/scenarios/examples/17_panda_pose.yaml)
 set_tests_properties(view_browser_fixture PROPERTIES FIXTURES_SETUP view_browser TIMEOUT 300)
-# ... and synthesized runs with every obstacle shape the page draws, moving ones among them.
+# ... and synthesized runs with every obstacle shape the page draws, moving ones among them (and
+# a Panda run given obstacles afterwards: the closest-point pairs of its link shapes).
 add_executable(impnav_view_fixture ${CMAKE_CURRENT_SOURCE_DIR}/browser/make_views.cpp)
 target_include_directories(impnav_view_fixture PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(impnav_view_fixture PRIVATE impnav fmt::fmt nlohmann_json::nlohmann_json
@@ -87,9 +87,10 @@ add_test(NAME view_browser
   COMMAND ${IMPNAV_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_view.mjs
     ${IMPNAV_VIEW_RUNS}/fig4_3_4/view.html ${IMPNAV_VIEW_RUNS}/fig4_2_2/view.html
     ${IMPNAV_VIEW_RUNS}/fig3_5_3/view.html
-    ${IMPNAV_VIEW_RUNS}/15_panda_reach/view.html ${IMPNAV_VIEW_RUNS}/17_panda_pose/view.html
+    ${IMPNAV_VIEW_RUNS}/17_panda_pose/view.html
     ${CMAKE_CURRENT_BINARY_DIR}/browser_shapes/shapes_spatial/view.html
     ${CMAKE_CURRENT_BINARY_DIR}/browser_shapes/shapes_planar/view.html
+    ${CMAKE_CURRENT_BINARY_DIR}/browser_shapes/shapes_panda/view.html
     --screenshot-dir ${IMPNAV_VIEW_RUNS})
 set_tests_properties(view_browser PROPERTIES FIXTURES_REQUIRED view_browser TIMEOUT 300)
 

@@ -4,7 +4,8 @@
 // canvas has enough pixels that are not the background) at #t=0, drew something else at
 // #t=END (the arm moved), shows another picture from the top (a spatial run's camera presets),
 // and plays (the time advances after a click on Play). A view of an arm from a file must draw
-// every one of its link shapes (the collision geometry).
+// every one of its link shapes (the collision geometry), and every view the closest-point pairs
+// its data have at the end.
 //
 //   node check_view.mjs RUN/view.html... [--screenshot-dir DIR [--at SECONDS]] [--width PX]
 //                       [--height PX]
@@ -148,6 +149,14 @@ async function checkView(view, name, page) {
     if (last.changed < 200)
       say(`nothing moved between t = 0 and t = ${end}: ${last.changed} pixels changed`);
   }
+  // The closest-point pairs of the last frame are drawn (a line each).
+  const pairs = await page.evaluate(() => {
+    const d = JSON.parse(document.getElementById('impnav-run').textContent);
+    const p = d.pairs[d.frames - 1] || [];
+    return { want: Math.floor(p.length / (2 * d.dim)), shown: window.impnavView.pairs };
+  });
+  if (pairs.shown !== pairs.want)
+    say(`${pairs.shown} closest-point pairs drawn at the end, the data have ${pairs.want}`);
   const clock = (await page.$('#clock')) ? await page.textContent('#clock') : '';
   if (!clock.includes(end.toFixed(end >= 100 ? 1 : 2)))
     say(`the clock does not show the end time ${end}: '${clock}'`);
@@ -182,6 +191,7 @@ async function checkView(view, name, page) {
                                             title: document.title }));
   console.log(`check_view: ${name}: "${meta.title}", ${meta.frames} frames, ` +
               (links ? `${links} link shapes, ` : '') +
+              (pairs.want ? `${pairs.want} pairs at the end, ` : '') +
               `${(fs.statSync(view).size / 1e6).toFixed(2)} MB; pixels drawn ${start.drawn} ` +
               `at t=0, ${last.drawn} at t=${end}, ${last.changed} changed`);
   }

@@ -21,8 +21,8 @@
 //
 // The page plays the run; `#t=SECONDS` in the address shows that instant, paused. For tests,
 // window.impnavView tells what is shown (ready, time, duration, frames, links: the link shapes
-// drawn of an arm from a file) and document.body gets data-ready="1" once the first picture is
-// drawn.
+// drawn of an arm from a file, pairs: the closest-point pairs drawn at that instant) and
+// document.body gets data-ready="1" once the first picture is drawn.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
@@ -427,6 +427,7 @@ class Viewer {
     this.dotBuffer.needsUpdate = true;
     this.pairLines.geometry.setDrawRange(0, 2 * n);
     this.pairDots.geometry.setDrawRange(0, n);
+    this.pairsShown = n;
 
     if (this.onTime) this.onTime(this.time, i);
     this.render();
@@ -536,6 +537,7 @@ function main() {
   const digits = run.t1 >= 100 ? 1 : 2;
   viewer.onTime = (t, i) => {
     state.time = t;
+    state.pairs = viewer.pairsShown;
     slider.value = String(t);
     clock.textContent = `t = ${t.toFixed(digits)} / ${run.t1.toFixed(digits)} s`;
     const c = d.clearance[i];
