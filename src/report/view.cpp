@@ -257,15 +257,26 @@ ViewData loadViewData(const fs::path& run_dir, const ViewOptions& options) {
     fillArm<3>(csv, c, kept, dim, robot, j, out.points);
 
   std::vector<std::string> mode_names;
+  // Arms from files with obstacles: the link of the closest link–obstacle pair, per frame
+  // (an index into closest_links; -1 when the field is empty).
+  const int closest_col = csv.column("closest_link");
+  std::vector<std::string> link_names;
+  json closest = json::array();
   for (std::size_t r : kept) {
     for (int i = 0; i < dim; ++i) target.push_back(position(*csv.number(r, c.target[i])));
     const std::optional<double> cl =
         c.clearance >= 0 ? csv.number(r, c.clearance, true) : std::nullopt;
     clearance.push_back(cl ? json(roundTo(*cl, 1e6)) : json());
-    std::string m = c.mode >= 0 ? std::string(csv.field(r, c.mode)) : std::string();
+    std::string m = c.mode >= 0 ? csv.unquoted(r, c.mode) : std::string();
     auto it = std::find(mode_names.begin(), mode_names.end(), m);
     if (it == mode_names.end()) it = mode_names.insert(mode_names.end(), m);
     mode.push_back(it - mode_names.begin());
+    if (closest_col >= 0) {
+      const std::string link = csv.unquoted(r, closest_col);
+      auto at = std::find(link_names.begin(), link_names.end(), link);
+      if (!link.empty() && at == link_names.end()) at = link_names.insert(link_names.end(), link);
+      closest.push_back(link.empty() ? -1 : at - link_names.begin());
+    }
     // The closest-point pair while the field acts: the tool point and the sensed surface point
     // within the repulsion range of it.
     if (chain) continue;  // the chain's pairs: every link shape's (fillChainArm)
@@ -303,6 +314,10 @@ ViewData loadViewData(const fs::path& run_dir, const ViewOptions& options) {
   j["clearance"] = std::move(clearance);
   j["modes"] = std::move(modes);
   j["mode"] = std::move(mode);
+  if (closest_col >= 0) {
+    j["closest_links"] = link_names;
+    j["closest_link"] = std::move(closest);
+  }
   j["pairs"] = std::move(pairs);
 
   // The start: summary "start", else the first row's tool point.

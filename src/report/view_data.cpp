@@ -38,10 +38,51 @@ int Csv::require(std::string_view name) const {
   return c;
 }
 
+namespace {
+
+// Where the field that starts at `from` ends in `line`: at the comma after it, or the line's end.
+// A field that starts with '"' runs to its closing quote ('""' is a quote inside, RFC 4180), so
+// that a link name with a comma in the closest_link column stays one field.
+std::size_t fieldEnd(std::string_view line, std::size_t from) {
+  std::size_t k = from;
+  if (k < line.size() && line[k] == '"') {
+    for (++k; k < line.size(); ++k) {
+      if (line[k] != '"') continue;
+      if (k + 1 < line.size() && line[k + 1] == '"') {
+        ++k;
+        continue;
+      }
+      ++k;
+      break;
+    }
+  }
+  return std::min(line.find(',', k), line.size());
+}
+
+std::size_t fieldCount(std::string_view line) {
+  std::size_t n = 1;
+  for (std::size_t at = fieldEnd(line, 0); at < line.size(); at = fieldEnd(line, at + 1)) ++n;
+  return n;
+}
+
+}  // namespace
+
 std::string_view Csv::field(std::size_t r, int c) const {
-  std::string_view t = rows[r].text;
-  for (int k = 0; k < c; ++k) t.remove_prefix(t.find(',') + 1);
-  return t.substr(0, t.find(','));
+  const std::string_view t = rows[r].text;
+  std::size_t from = 0;
+  for (int k = 0; k < c; ++k) from = fieldEnd(t, from) + 1;
+  return t.substr(from, fieldEnd(t, from) - from);
+}
+
+std::string Csv::unquoted(std::size_t r, int c) const {
+  const std::string_view f = field(r, c);
+  if (f.size() < 2 || f.front() != '"' || f.back() != '"') return std::string(f);
+  std::string out;
+  for (std::size_t k = 1; k + 1 < f.size(); ++k) {
+    out += f[k];
+    if (f[k] == '"' && k + 2 < f.size() && f[k + 1] == '"') ++k;
+  }
+  return out;
 }
 
 std::optional<double> Csv::number(std::size_t r, int c, bool optional) const {
@@ -63,13 +104,10 @@ std::vector<std::string_view> split(std::string_view line) {
   std::vector<std::string_view> out;
   std::size_t start = 0;
   for (;;) {
-    const std::size_t comma = line.find(',', start);
-    if (comma == std::string_view::npos) {
-      out.push_back(line.substr(start));
-      return out;
-    }
-    out.push_back(line.substr(start, comma - start));
-    start = comma + 1;
+    const std::size_t end = fieldEnd(line, start);
+    out.push_back(line.substr(start, end - start));
+    if (end >= line.size()) return out;
+    start = end + 1;
   }
 }
 
@@ -97,7 +135,7 @@ Csv readCsv(const fs::path& file) {
       header = false;
       continue;
     }
-    const auto fields = static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
+    const std::size_t fields = fieldCount(line);
     if (fields != csv.columns.size())
       throw Error(fmt::format("{}:{}: expected {} fields as in the header, got {}", file.string(),
                               line_no, csv.columns.size(), fields));

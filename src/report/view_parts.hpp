@@ -48,8 +48,10 @@ struct Csv {
 
   int column(std::string_view name) const;   // -1: no such column
   int require(std::string_view name) const;  // throws naming the file when missing
-  // The text of row r, column c (the row has the header's number of fields).
+  // The text of row r, column c as in the file (the row has the header's number of fields; a
+  // quoted field with its quotes).
   std::string_view field(std::size_t r, int c) const;
+  std::string unquoted(std::size_t r, int c) const;  // the text without the quotes
   // The number in row r, column c; nullopt for an empty field when `optional`.
   std::optional<double> number(std::size_t r, int c, bool optional = false) const;
 };

@@ -277,6 +277,32 @@ TEST(ViewChain, PoseRunsCarryTheToolFrameOfTheRecordedQuaternions) {
   }
 }
 
+// The closest_link column (arms from files with obstacles): one index per frame into the names,
+// -1 for an empty field; a quoted name (RFC 4180, a comma and a quote inside) is one field.
+TEST(ViewChain, ClosestLinkPerFrameWithQuotedNames) {
+  const fs::path dir = runOf(kPanda, "closest");
+  std::istringstream in(testing::slurp(dir / "trajectory.csv"));
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  const std::vector<std::string> names = {"panda_link5", "\"odd, \"\"name\"\"\"", ""};
+  lines[0] += ",closest_link";
+  for (std::size_t k = 1; k < lines.size(); ++k) lines[k] += "," + names[(k - 1) / 50 % 3];
+  std::ofstream out(dir / "trajectory.csv", std::ios::trunc);
+  for (const std::string& l : lines) out << l << "\n";
+  out.close();
+  ViewOptions every_row;
+  every_row.frame_interval = 0.0;
+  const json j = loadViewData(dir, every_row).json;
+  ASSERT_EQ(j["closest_links"], json::array({"panda_link5", "odd, \"name\""}));
+  ASSERT_EQ(j["closest_link"].size(), lines.size() - 1);
+  for (std::size_t f = 0; f + 1 < lines.size(); ++f) {
+    const std::size_t k = f / 50 % 3;
+    EXPECT_EQ(j["closest_link"][f], k == 2 ? -1 : static_cast<int>(k)) << f;
+  }
+  // The columns before it still read as numbers: the quoted comma did not shift them.
+  EXPECT_EQ(j["frames"], lines.size() - 1);
+}
+
 TEST(ViewChain, RunsThatDoNotBelongToTheirArmAreRefused) {
   const fs::path dir = runOf(kPanda, "refused");
   // Another arm's file: its joints do not fit (UR5e: 6 joints, the Panda's run has 7).

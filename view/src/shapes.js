@@ -6,6 +6,7 @@ export const COLOURS = {
   background: 0xf4f5f7,
   link: 0x1f4e8c,
   linkShape: 0x6f93c8,
+  closeLink: 0xc8553d,
   joint: 0x0b2545,
   tool: 0x1f77b4,
   pathAhead: 0x9fb9d8,

@@ -16,6 +16,8 @@
 //                {type: sphere|capsule|cylinder|box, body (-1: the base), link, ...parameters}
 //   link_bodies[B], body_pose[F*B*7]  with links: the bodies that carry shapes and each one's
 //                pose per frame, [x, y, z, qw, qx, qy, qz] (base frame)
+//   closest_links, closest_link[F]  optional: the link closest to an obstacle per frame (index
+//                into closest_links, -1: none)
 //   start, range (repulsion range R or null), name, description, robot, status, error,
 //   reached, time_to_reach, min_clearance, final_error
 //
@@ -320,8 +322,14 @@ class Viewer {
   addLinks() {
     const d = this.run.d;
     // See-through, so that the tool point, the target and the path inside the hand show.
-    const material = new THREE.MeshLambertMaterial({ color: COLOURS.linkShape, transparent: true,
-                                                     opacity: 0.6, depthWrite: false });
+    // One material per link of the file, so that the closest link can be told by its colour.
+    this.linkMaterials = new Map();
+    const materialOf = (link) => {
+      if (!this.linkMaterials.has(link))
+        this.linkMaterials.set(link, new THREE.MeshLambertMaterial({
+          color: COLOURS.linkShape, transparent: true, opacity: 0.6, depthWrite: false }));
+      return this.linkMaterials.get(link);
+    };
     const base = new THREE.Group();
     this.scene.add(base);
     this.bodyGroups = d.link_bodies.map(() => {
@@ -331,7 +339,7 @@ class Viewer {
     });
     this.linkMeshes = 0;
     for (const s of d.links) {
-      const mesh = linkMesh(s, material);
+      const mesh = linkMesh(s, materialOf(s.link));
       if (!mesh) {
         this.unknownLinks = (this.unknownLinks || 0) + 1;
         continue;
@@ -390,6 +398,10 @@ class Viewer {
     if (this.bodyGroups) {
       this.bodyGroups.forEach((g, k) => r.bodyPose(i, w, k, g.position, g.quaternion));
       this.toolDot.position.copy(pts[r.points - 1]);
+      const c = d.closest_link ? d.closest_link[i] : -1;
+      this.closestLink = c >= 0 ? d.closest_links[c] : null;
+      for (const [link, m] of this.linkMaterials)
+        m.color.setHex(link === this.closestLink ? COLOURS.closeLink : COLOURS.linkShape);
     }
     for (let k = 0; this.joints && k < r.points; ++k) this.joints[k].position.copy(pts[k]);
     for (let k = 0; this.links && k + 1 < r.points; ++k) {
@@ -498,6 +510,7 @@ function main() {
     legend.appendChild(s);
   };
   item(d.links ? COLOURS.linkShape : COLOURS.link, d.links ? 'arm (collision shapes)' : 'arm');
+  if (d.closest_link) item(COLOURS.closeLink, 'the link closest to an obstacle');
   item(COLOURS.pathDone, 'tool path');
   item(COLOURS.start, 'start');
   item(COLOURS.target, 'target');
@@ -542,7 +555,8 @@ function main() {
     clock.textContent = `t = ${t.toFixed(digits)} / ${run.t1.toFixed(digits)} s`;
     const c = d.clearance[i];
     status.textContent = `${d.modes[d.mode[i]] ?? ''}` +
-      (c === null || c === undefined ? '' : `, clearance ${(c * 1000).toFixed(1)} mm`);
+      (c === null || c === undefined ? '' : `, clearance ${(c * 1000).toFixed(1)} mm`) +
+      (viewer.closestLink ? ` (${viewer.closestLink})` : '');
   };
 
   let last = null;
