@@ -2,7 +2,7 @@
 # headers of its own layer and of the layers below it, never of a layer above: this script,
 # run by CTest (test "layers"), fails naming every file and line that does.
 #   cmake -DSOURCE_DIR=<repo> [-DMIN_FILES=20] -P cmake/check_layers.cmake
-set(IMPNAV_LAYERS core geometry model control sim io report sweep)
+set(IMPNAV_LAYERS core geometry model control sim io report sweep bench)
 
 if(NOT SOURCE_DIR)
   message(FATAL_ERROR "check_layers: pass -DSOURCE_DIR=<the repository>")

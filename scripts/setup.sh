@@ -18,6 +18,7 @@ packages=(
   liborocos-kdl-dev        # second reference in the benchmarks
   liburdfdom-dev           # URDF arms (src/model/urdf_loader.cpp)
   libfcl-dev               # collision distances between link and obstacle geometry
+  libompl-dev              # RRT-Connect, the planner baseline of impnav_clutter_bench (docs/benchmark.md)
   gnuplot-nox              # pictures (cairo terminals)
   chromium                 # the report's browser test
   nodejs npm               # drives Chromium in the browser test (playwright-core)
