@@ -35,9 +35,17 @@ TEST(ArmCollision, ClearancesAgreeWithFclOnRandomPostures) {
       const ArmClearance ours = check.clearance(q, 10.0);
       const testsupport::ArmStepClearance theirs = fcl.check(q, 0.0);
       SCOPED_TRACE(std::string(name) + " posture " + std::to_string(k));
-      // FCL's GJK on the UR5e's cylinders is accurate to about 1e-4 m (docs/geometry.md)
-      EXPECT_NEAR(ours.obstacles, theirs.obstacles, 2e-4);
-      EXPECT_NEAR(ours.self, theirs.self, 2e-4);
+      // Apart: the distances agree (FCL's GJK on the UR5e's cylinders to about 1e-4 m,
+      // docs/geometry.md). Penetrating: the signs agree (FCL's contact depth is not the
+      // minimal translation impnav reports, so the depths are not compared).
+      for (const auto& [a, b] : {std::pair{ours.obstacles, theirs.obstacles}, std::pair{ours.self, theirs.self}}) {
+        if (a > 1e-4 || b > 1e-4) {
+          EXPECT_NEAR(a, b, 2e-4);
+        } else {
+          EXPECT_LE(a, 1e-4);
+          EXPECT_LE(b, 1e-4);
+        }
+      }
       const bool is_free = check.isFree(q, 0.0, 0.0);
       EXPECT_EQ(is_free, ours.obstacles > 0.0 && ours.self > 0.0);
       if (is_free) ++free; else ++touching;

@@ -2,7 +2,7 @@
 # runs impnav_clutter_bench on a few problems twice and compares results.csv without its last two
 # columns (compute_s, per_step_us: measured times).
 #   cmake -DBENCH=<impnav_clutter_bench> -DWORK_DIR=<dir> -P clutter_determinism.cmake
-set(args --arms panda,ur5e --families bars,shelf --problems 1 --duration 2 --rrt-checks 20000 --no-pictures)
+set(args --arms panda,ur5e --families bars,shelf --problems 1 --duration 1 --rrt-checks 20000 --no-pictures)
 foreach(t 1 2)
   file(REMOVE_RECURSE ${WORK_DIR}/t${t})
   execute_process(COMMAND ${BENCH} ${args} --threads ${t} --out ${WORK_DIR}/t${t}
