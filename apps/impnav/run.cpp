@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <set>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <fmt/format.h>
@@ -62,7 +63,11 @@ void warnLargeOutput(const AnyScenario& any, const std::string& out) {
       [&](const auto& sc) {
         const int n = scenarioDof(any);
         const long rows = recordedRows(sc);
-        const std::uint64_t bytes = expectedTrajectoryBytes(n, !sc.obstacles.empty(), rows);
+        bool orientation = false;
+        if constexpr (std::is_same_v<std::decay_t<decltype(sc)>, ChainScenario>)
+          orientation = sc.target_orientation.has_value();
+        const std::uint64_t bytes =
+            expectedTrajectoryBytes(n, !sc.obstacles.empty(), rows, orientation);
         if (bytes < kLargeCsvBytes) return;
         std::string free_text;
         if (const auto free = freeBytes(fs::path(out)))

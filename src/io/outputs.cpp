@@ -104,14 +104,15 @@ void TrajectoryCsvWriter<N>::record(const StepRecord<N>& row) {
   file_.rowDone();
 }
 
-std::uint64_t expectedTrajectoryBytes(int dof, bool obstacles, long rows) {
+std::uint64_t expectedTrajectoryBytes(int dof, bool obstacles, long rows, bool orientation) {
   // Measured on the bundled scenarios: 189..226 bytes a row for planar2 and 277..309 for elbow3
   // without obstacles, 249..257 and 350..384 with them; the upper ends, rounded up.
-  // Arms from files (more joints): about 16 bytes a number, as elbow3's.
-  const double per_row =
-      dof == 2   ? (obstacles ? 280.0 : 230.0)
-      : dof == 3 ? (obstacles ? 390.0 : 310.0)
-                 : 16.0 * (7.0 + 3.0 * dof + (obstacles ? 4.0 : 0.0)) + 30.0;
+  // Arms from files (more joints): 19 bytes a number (the longest rows of the Panda and UR5e
+  // examples: 543 and 499 bytes; 735 with the 9 pose columns quat_*, target_quat_*, rot_error).
+  const double numbers = 7.0 + 3.0 * dof + (obstacles ? 4.0 : 0.0) + (orientation ? 9.0 : 0.0);
+  const double per_row = dof == 2   ? (obstacles ? 280.0 : 230.0)
+                         : dof == 3 ? (obstacles ? 390.0 : 310.0)
+                                    : 19.0 * numbers + 40.0;
   return static_cast<std::uint64_t>(per_row * static_cast<double>(std::max(rows, 0L)));
 }
 

@@ -59,7 +59,8 @@ PlotResult plotRun(const fs::path& run_dir, const PlotOptions& options) {
   if (!fs::is_directory(run_dir, ec))
     throw Error(fmt::format("{}: not a run directory (no such folder)", run_dir.string()));
   const std::string formats = formatsOf(options);
-  const RunPlot r = loadRun(run_dir, run_dir, "", "");
+  RunPlot r = loadRun(run_dir, run_dir, "", "");
+  r.arm = armFigure(r.meta, r.scan, kArmInstants);
   const std::string end = outcome(r);
   const std::string sub = end.empty() ? "" : "\n" + end;
 
@@ -70,6 +71,7 @@ PlotResult plotRun(const fs::path& run_dir, const PlotOptions& options) {
     num(std::isfinite(r.meta.sense_range) ? r.meta.sense_range : 1e300));
   s("sensed_every = {}", r.sensed_every);
   marks(s, r);
+  armBlocks(s, r);
   s("");
   if (r.scan.task_dims == 3) {
     spacePicture(s, {r}, "path", r.meta.name + ": tool-point path" + sub);

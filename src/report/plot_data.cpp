@@ -1,6 +1,7 @@
 // What the pictures need of a run: summary.json (any field may be missing) and the CSV scan.
 #include "plot_parts.hpp"
 
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 #include "impnav/core/error.hpp"
@@ -38,6 +39,64 @@ std::vector<double> numbers(const json& v, const std::string& where, const std::
   return out;
 }
 
+Vec3 point(const std::vector<double>& v, const std::string& where = "",
+           const std::string& field = "") {
+  if (v.size() != 3)
+    throw Error(fmt::format("{}: field '{}': expected 3 coordinates", where, field));
+  return Vec3(v[0], v[1], v[2]);
+}
+
+Vec3 point3(const json& o, const char* key, const std::string& where, const std::string& f) {
+  const std::string field = f + "." + key;
+  if (!o.contains(key)) throw Error(fmt::format("{}: field '{}': missing", where, field));
+  return point(numbers(o[key], where, field), where, field);
+}
+
+Vec3 unit3(const json& o, const char* key, const std::string& where, const std::string& f) {
+  const Vec3 v = point3(o, key, where, f);
+  if (!(v.norm() > 0.0)) throw Error(fmt::format("{}: field '{}.{}': zero vector", where, f, key));
+  return v.normalized();
+}
+
+// An obstacle of summary.json with a `shape` other than a sphere (docs/outputs.md): into
+// m.solids; false for a sphere (read as before) and a shape the pictures do not know (skipped,
+// true).
+bool readSolid(const json& o, const std::string& where, const std::string& f, RunMeta& m) {
+  const auto kind = o.find("shape");
+  if (kind == o.end() || !kind->is_string() || *kind == "sphere") return false;
+  const std::string k = kind->get<std::string>();
+  SolidObstacle solid;
+  if (k == "box") {
+    geometry::Box b;
+    b.center = point3(o, "center", where, f);
+    b.size = point3(o, "size", where, f);
+    if (auto q = o.find("orientation"); q != o.end() && q->is_object() && q->contains("quaternion")) {
+      const std::vector<double> w = numbers((*q)["quaternion"], where, f + ".orientation.quaternion");
+      if (w.size() != 4) throw Error(fmt::format("{}: field '{}.orientation.quaternion': expected [w, x, y, z]", where, f));
+      b.rotation = Eigen::Quaterniond(w[0], w[1], w[2], w[3]).normalized().toRotationMatrix();
+    }
+    solid.shape.shape = b;
+  } else if (k == "capsule") {
+    solid.shape.shape = geometry::Capsule{point3(o, "from", where, f), point3(o, "to", where, f),
+                                          number(o.value("radius", json()), where, f + ".radius")};
+  } else if (k == "cylinder") {
+    geometry::Cylinder c;
+    c.center = point3(o, "center", where, f);
+    c.axis = unit3(o, "axis", where, f);
+    c.height = number(o.value("height", json()), where, f + ".height");
+    c.radius = number(o.value("radius", json()), where, f + ".radius");
+    solid.shape.shape = c;
+  } else if (k == "plane") {
+    solid.shape.shape = geometry::HalfSpace{point3(o, "point", where, f), unit3(o, "normal", where, f)};
+  } else {
+    return true;  // a shape this version does not draw
+  }
+  if (o.contains("velocity") && !o["velocity"].is_null())
+    solid.shape.velocity = point3(o, "velocity", where, f);
+  m.solids.push_back(solid);
+  return true;
+}
+
 }  // namespace
 
 RunMeta readMeta(const fs::path& run_dir) {
@@ -58,6 +117,7 @@ RunMeta readMeta(const fs::path& run_dir) {
     for (std::size_t i = 0; i < it->size(); ++i) {
       const json& o = (*it)[i];
       const std::string f = fmt::format("obstacles[{}]", i);
+      if (o.is_object() && readSolid(o, where, f, m)) continue;
       if (!o.is_object() || !o.contains("center") || !o.contains("radius"))
         throw Error(fmt::format("{}: field '{}': expected {{\"center\": [...], \"radius\": r}}",
                                 where, f));
@@ -68,6 +128,12 @@ RunMeta readMeta(const fs::path& run_dir) {
       for (std::size_t d = 0; d < c.size(); ++d) shape.center[d] = c[d];
       shape.radius = number(o["radius"], where, f + ".radius");
       m.obstacles.push_back(shape);
+      if (c.size() == 3 && o.contains("velocity") && !o["velocity"].is_null()) {  // moving
+        geometry::MovingShape moving{geometry::Sphere{point(c), shape.radius},
+                                     point(numbers(o["velocity"], where, f + ".velocity"), where,
+                                           f + ".velocity")};
+        if (moving.velocity != Vec3::Zero()) m.solids.push_back({moving, true});
+      }
     }
   }
   if (auto it = s.find("joint_limits"); it != s.end() && !it->is_null()) {
@@ -94,6 +160,9 @@ RunMeta readMeta(const fs::path& run_dir) {
     m.final_error = number(*it, where, "final_error");
   if (auto it = s.find("start"); it != s.end() && !it->is_null())
     m.start = numbers(*it, where, "start");
+  if (auto it = s.find("robot_file"); it != s.end() && it->is_string())
+    m.robot_file = it->get<std::string>();
+  if (auto it = s.find("tool"); it != s.end() && it->is_string()) m.tool = it->get<std::string>();
   if (auto it = s.find("error"); it != s.end() && !it->is_null()) {
     if (it->is_object()) {
       if (auto r = it->find("reason"); r != it->end() && r->is_string())

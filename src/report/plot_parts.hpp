@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "impnav/geometry/shapes.hpp"
 #include "impnav/report/plot.hpp"
 #include "impnav/report/trajectory.hpp"
 
@@ -55,11 +56,20 @@ struct ObstacleShape {
   }
 };
 
+// An obstacle of an arm from a file drawn as an outline (plot_shapes.cpp): a box, capsule,
+// cylinder or plane, or a moving sphere (its start is drawn with the spheres, its end here).
+struct SolidObstacle {
+  geometry::MovingShape shape;  // at t = 0 [m], velocity [m/s]
+  bool start_drawn = false;     // a moving sphere: its start is one of RunMeta::obstacles
+  bool moving() const { return shape.velocity != Vec3::Zero(); }
+};
+
 struct RunMeta {
   fs::path dir;
   std::string name;                               // summary "scenario", else the folder name
   bool has_summary = false;
-  std::vector<ObstacleShape> obstacles;
+  std::vector<ObstacleShape> obstacles;             // spheres (circles) at t = 0
+  std::vector<SolidObstacle> solids;                // other shapes, moving spheres' ends
   std::vector<std::array<double, 2>> joint_limits;  // [rad]
   std::vector<double> torque_limits;                // [N m], inf for an unlimited joint
   double sense_range = kInf;                        // controller.repulsion.range [m]
@@ -69,7 +79,19 @@ struct RunMeta {
   std::optional<std::vector<double>> start;
   std::string error_reason;                         // summary "error" (status 3)
   double error_time = kNaN;
+  std::string robot_file, tool;                     // an arm from a file: summary's robot_file, tool
 };
+
+// An arm from a file at a few instants of its run (plot_arm.cpp): the base, the joint origins and
+// the tool point per instant [m], and the tool frame's axes (unit columns of its rotation).
+struct ArmFigure {
+  std::vector<double> times;                                   // [s]
+  std::vector<std::vector<std::array<double, 3>>> points;      // per instant: base .. tool point
+  std::vector<std::array<std::array<double, 3>, 3>> axes;      // per instant: x, y, z axes
+  bool frames = false;                                         // a pose run: draw the axes
+};
+inline constexpr int kArmInstants = 5;       // stick figures per path picture
+inline constexpr double kFrameAxis = 0.08;   // drawn length of a tool frame axis [m]
 
 // What the pictures need from RUN_DIR/summary.json (all of it optional).
 RunMeta readMeta(const fs::path& run_dir);
@@ -111,6 +133,7 @@ struct RunPlot {
   std::string label;  // legend name
   std::size_t every = 1;
   std::size_t sensed_every = 1;
+  std::optional<ArmFigure> arm;  // single-run pictures of an arm from a file (armFigure)
 
   int col(const std::string& name) const { return scan.column(name) + 1; }  // 1-based, 0 = none
   bool hasSensed() const {
@@ -186,6 +209,30 @@ void marks(Script& s, const RunPlot& r);
 // loop; gnuplot allows datablocks only at the top level).
 void obstacleBlock(Script& s, const std::string& name, const std::vector<ObstacleShape>& obstacles,
                    int dims);
+
+// The stick figure of a run of an arm from a file (plot_arm.cpp): nothing when the summary names
+// no arm file, the file cannot be loaded, or its joints are not the CSV's.
+std::optional<ArmFigure> armFigure(const RunMeta& meta, const TrajectoryScan& scan, int instants);
+// Its datablocks $<var>arm (one index per instant) and $<var>frames (one index per axis).
+void armBlocks(Script& s, const RunPlot& r);
+// Widens ranges[k] (coordinate dims[k]) to hold the figure.
+void addArmRanges(const RunPlot& r, Range* ranges, const int* dims, int count);
+// Its parts of a plot command in the coordinates `dims` (2 for a projection, 3 for the view).
+std::vector<std::string> armParts(const RunPlot& r, const std::vector<int>& dims);
+
+// The outline of a shape as polylines (plot_shapes.cpp): in the 3-D view (dims {0, 1, 2}) its
+// wire frame, in the projection onto (a, b) (dims {a, b}) its outline (a box's projected edges, a
+// capsule's or cylinder's silhouette); a plane is its trace within the box lo..hi.
+std::vector<std::vector<Vec3>> solidLines(const geometry::Shape& shape, const std::vector<int>& dims,
+                                          const Vec3& lo, const Vec3& hi);
+// Datablock $<name> of the solids' outlines at t = 0 (`end` false; moving spheres' starts left
+// to the spheres) or at t_end (`end`; moving ones only), polylines one blank line apart.
+void solidsBlock(Script& s, const std::string& name, const std::vector<SolidObstacle>& solids,
+                 const std::vector<int>& dims, bool end, double t_end, const Vec3& lo,
+                 const Vec3& hi);
+// Widens ranges[k] (coordinate dims[k]) to hold the bounded solids at their start and end.
+void addSolidRanges(const std::vector<SolidObstacle>& solids, double t_end, Range* ranges,
+                    const int* dims, int count);
 
 // The tool path in the plane of task coordinates (a, b) (plot_path.cpp).
 void planePicture(Script& s, const std::vector<RunPlot>& runs, int a, int b,

@@ -38,6 +38,23 @@ void planePicture(Script& s, const std::vector<RunPlot>& runs, int a, int b,
     ra.add(o.center[a] - o.radius), ra.add(o.center[a] + o.radius);
     rb.add(o.center[b] - o.radius), rb.add(o.center[b] + o.radius);
   }
+  // Boxes, capsules, cylinders, planes and moving spheres (arms from files), at the start and,
+  // moving ones, at the end of the run (the longest of an overlay).
+  std::vector<SolidObstacle> solids;
+  double t_end = 0.0;
+  for (const RunPlot& r : runs) {
+    solids.insert(solids.end(), r.meta.solids.begin(), r.meta.solids.end());
+    t_end = std::max(t_end, r.t1());
+  }
+  const int c = 3 - a - b;  // the coordinate the projection drops (3-D runs)
+  Range rc = runs[0].scan.task_dims == 3 ? runs[0].range(kAxis[c]) : Range{0.0, 0.0};
+  {
+    Range three[3] = {ra, rb, rc};
+    const int dims[3] = {a, b, c};
+    if (!overlay) addArmRanges(runs[0], three, dims, 3);  // the arm's stick figure
+    addSolidRanges(solids, t_end, three, dims, 3);
+    ra = three[0], rb = three[1], rc = three[2];
+  }
   // Equal units on both axes, a margin of 8 % of the larger span, and an aspect kept between
   // 1:2 and 2:1 (a nearly straight path must not become a sliver).
   const double span = std::max({ra.span(), rb.span(), 0.02});
@@ -55,6 +72,18 @@ void planePicture(Script& s, const std::vector<RunPlot>& runs, int a, int b,
   const bool one_by_one = obstacles.size() <= kMaxSingleObstacles;
   const std::string block = fmt::format("obstacles_{}{}", A, B);
   if (!one_by_one) obstacleBlock(s, block, obstacles, runs[0].scan.task_dims);
+  bool moving_solids = false, start_solids = false;
+  for (const SolidObstacle& o : solids) {
+    moving_solids = moving_solids || o.moving();
+    start_solids = start_solids || !o.start_drawn;
+  }
+  if (!solids.empty()) {  // the box a plane is cut to: the picture's, the dropped axis padded
+    const Range pc = rc.padded(0.08, 0.04);
+    Vec3 lo, hi;
+    lo[a] = pa.lo, hi[a] = pa.hi, lo[b] = pb.lo, hi[b] = pb.hi, lo[c] = pc.lo, hi[c] = pc.hi;
+    if (start_solids) solidsBlock(s, "solids_" + A + B, solids, {a, b}, false, t_end, lo, hi);
+    if (moving_solids) solidsBlock(s, "solids_" + A + B + "_end", solids, {a, b}, true, t_end, lo, hi);
+  }
   s.raw(pictureLoop(file_stem, canvas_w, canvas_h));
   s("  set title {}", q(title));
   s("  set xlabel '{} [m]'; set ylabel '{} [m]'", A, B);
@@ -77,6 +106,15 @@ void planePicture(Script& s, const std::vector<RunPlot>& runs, int a, int b,
       num(o.center[b]));
   }
   std::vector<std::string> parts;
+  if (!overlay) parts = armParts(runs[0], {a, b});  // behind the paths
+  if (start_solids)
+    parts.push_back(fmt::format("$solids_{}{} using {}:{} with lines lw 1.3 lc rgb '#555555' "
+                                "title {}", A, B, a + 1, b + 1,
+                                q(obstacles.empty() ? "obstacle" : "")));
+  if (moving_solids)
+    parts.push_back(fmt::format("$solids_{}{}_end using {}:{} with lines lw 1.3 dt 2 "
+                                "lc rgb '#555555' title {}", A, B, a + 1, b + 1,
+                                q(fmt::format("moving obstacle at t = {:.3g} s", t_end))));
   if (!one_by_one)  // first, so that it lies behind the paths
     parts.push_back(fmt::format("${} using {}:{}:{} with circles fc rgb '{}' fs transparent solid "
                                 "0.35 border lc rgb '#555555' notitle",
@@ -160,8 +198,29 @@ void spacePicture(Script& s, const std::vector<RunPlot>& runs, const std::string
   }
   for (const ObstacleShape& o : obstacles)
     for (int d = 0; d < 3; ++d) r3[d].add(o.center[d] - o.radius), r3[d].add(o.center[d] + o.radius);
+  std::vector<SolidObstacle> solids;  // as in planePicture
+  double t_end = 0.0;
+  for (const RunPlot& r : runs) {
+    solids.insert(solids.end(), r.meta.solids.begin(), r.meta.solids.end());
+    t_end = std::max(t_end, r.t1());
+  }
+  {
+    const int dims[3] = {0, 1, 2};
+    if (!overlay) addArmRanges(runs[0], r3, dims, 3);  // the arm's stick figure
+    addSolidRanges(solids, t_end, r3, dims, 3);
+  }
   Range p3[3];
   for (int d = 0; d < 3; ++d) p3[d] = r3[d].padded(0.06, 0.04);
+  bool moving_solids = false, start_solids = false;
+  for (const SolidObstacle& o : solids) {
+    moving_solids = moving_solids || o.moving();
+    start_solids = start_solids || !o.start_drawn;
+  }
+  if (!solids.empty()) {
+    const Vec3 lo(p3[0].lo, p3[1].lo, p3[2].lo), hi(p3[0].hi, p3[1].hi, p3[2].hi);
+    if (start_solids) solidsBlock(s, "solids_xyz", solids, {0, 1, 2}, false, t_end, lo, hi);
+    if (moving_solids) solidsBlock(s, "solids_xyz_end", solids, {0, 1, 2}, true, t_end, lo, hi);
+  }
 
   const bool one_by_one = obstacles.size() <= kMaxSingleObstacles;
   if (!one_by_one) obstacleBlock(s, "obstacles_xyz", obstacles, 3);
@@ -200,6 +259,15 @@ void spacePicture(Script& s, const std::vector<RunPlot>& runs, const std::string
         num(o.center[0]), num(o.radius), num(o.center[1]), num(o.radius), num(o.center[2]),
         num(o.radius), q(i == 0 ? "obstacle" : "")));
   }
+  if (start_solids)
+    parts.push_back(fmt::format("$solids_xyz using 1:2:3 with lines lw 0.8 lc rgb '#555555' "
+                                "title {}", q(obstacles.empty() ? "obstacle" : "")));
+  if (moving_solids)
+    parts.push_back(fmt::format("$solids_xyz_end using 1:2:3 with lines lw 0.8 dt 2 "
+                                "lc rgb '#555555' title {}",
+                                q(fmt::format("moving obstacle at t = {:.3g} s", t_end))));
+  if (!overlay)
+    for (std::string& part : armParts(runs[0], {0, 1, 2})) parts.push_back(std::move(part));
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const RunPlot& r = runs[k];
     const std::string colour = overlay ? kRunColour[k % 8] : kColour[0];

@@ -74,6 +74,10 @@ std::string mm(std::optional<double> metres) {
   const double v = *metres * 1e3;
   return std::abs(v) < 1.0 ? fmt::format("{:.3f} mm", v) : fmt::format("{:.3g} mm", v);
 }
+// Angles in rad: three significant digits (a pose's rotation error).
+std::string radians(std::optional<double> rad) {
+  return rad ? fmt::format("{:.3g} rad", *rad) : std::string("—");
+}
 std::string seconds(std::optional<double> s) {
   return s ? fmt::format("{:.3g} s", *s) : std::string("—");
 }
@@ -132,6 +136,8 @@ std::string measured(const RunInfo& r) {
     parts.push_back(fmt::format("reached at {}", seconds(num(s, "time_to_reach"))));
   else if (reached)
     parts.push_back(fmt::format("not reached (final error {})", mm(num(s, "final_error"))));
+  if (auto e = num(s, "final_rotation_error"))  // a pose target (arms from files)
+    parts.push_back(fmt::format("final rotation error {}", radians(e)));
   if (auto c = num(s, "min_clearance")) parts.push_back(fmt::format("min clearance {}", mm(c)));
   if (auto d = num(s, "max_path_deviation"))
     parts.push_back(fmt::format("path deviation {}", mm(d)));
@@ -160,6 +166,8 @@ void runTable(std::string& h, const RunInfo& r) {
   cell("reached", yesNo(flag(s, "reached")));
   cell("time to reach", seconds(num(s, "time_to_reach")));
   cell("final error", mm(num(s, "final_error")));
+  if (num(s, "final_rotation_error"))  // null or absent without a pose target
+    cell("final rotation error", radians(num(s, "final_rotation_error")));
   cell("min clearance", mm(num(s, "min_clearance")));
   cell("max path deviation", mm(num(s, "max_path_deviation")));
   cell("overshoot", mm(num(s, "overshoot")));

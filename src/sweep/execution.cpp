@@ -14,6 +14,7 @@
 
 #include "impnav/core/error.hpp"
 #include "impnav/io/outputs.hpp"
+#include "impnav/sim/chain_simulate.hpp"
 #include "parallel.hpp"
 #include "plan.hpp"
 #include "spec_reader.hpp"
@@ -25,7 +26,6 @@ namespace {
 using sweep_detail::armOf;
 using sweep_detail::dumpYaml;
 using sweep_detail::scenarioProblem;
-using sweep_detail::toStd;
 
 constexpr int kStuckSamples = 40;  // records per stuck window (sweeps without --keep-runs)
 
@@ -42,10 +42,11 @@ int stuckStride(const StuckCriterion& c, double dt) {
   return static_cast<int>(std::clamp(std::floor(c.window / kStuckSamples / dt), 1.0, 1e9));
 }
 
-template <int N>
-bool stuckAtEnd(const std::vector<StepRecord<N>>& records, const StuckCriterion& c, double dt) {
+// Records of either loop: StepRecord<N> or ChainStepRecord (fields t and x).
+template <class Record>
+bool stuckAtEnd(const std::vector<Record>& records, const StuckCriterion& c, double dt) {
   if (records.empty()) return false;
-  const StepRecord<N>& last = records.back();
+  const Record& last = records.back();
   if (last.t < c.window) return false;
   const long stride = stuckStride(c, dt);
   for (auto it = records.rbegin(); it != records.rend() && it->t >= last.t - c.window - 1e-12;
@@ -56,30 +57,34 @@ bool stuckAtEnd(const std::vector<StepRecord<N>>& records, const StuckCriterion&
   return true;
 }
 
-template <int N>
-void runOne(const Scenario<N>& given, const StuckCriterion& stuck,
+// The run folder of a kept run (--keep-runs).
+void keepRun(const std::filesystem::path& dir, const std::string& trajectory,
+             const nlohmann::ordered_json& summary) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw Error(fmt::format("{}: cannot create: {}", dir.string(), ec.message()));
+  writeFileAtomically(dir / "trajectory.csv", trajectory);
+  writeFileAtomically(dir / "summary.json", summary.dump(2) + "\n");
+}
+
+// Simulates one run of either kind of arm (Scenario<N> or ChainScenario) into `out`.
+template <class S>
+void runOne(const S& given, const StuckCriterion& stuck,
             const std::optional<std::filesystem::path>& keep, SweepOutcome& out) {
-  Scenario<N> sc = given;
+  S sc = given;
   if (!keep) sc.record_every = stuckStride(stuck, sc.dt);
-  SimResult<N> result = simulate(sc);
+  const auto result = simulate(sc);
   out.metrics = result.metrics;
   out.status = result.metrics.status;
   if (result.metrics.error)
     out.error = fmt::format("step {}, t = {} s: {}", result.metrics.error->step,
                             result.metrics.error->time, result.metrics.error->reason);
-  out.stuck =
-      out.status == 0 && !out.metrics.reached && stuckAtEnd<N>(result.records, stuck, sc.dt);
+  out.stuck = out.status == 0 && !out.metrics.reached && stuckAtEnd(result.records, stuck, sc.dt);
   out.obstacles = static_cast<int>(sc.obstacles.size());
-  out.start = toStd<N>(sc.start_x);
-  out.target = toStd<N>(sc.target.position);
-  if (keep) {
-    const std::filesystem::path dir = *keep / sc.name;
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) throw Error(fmt::format("{}: cannot create: {}", dir.string(), ec.message()));
-    writeFileAtomically(dir / "trajectory.csv", trajectoryCsv(result));
-    writeFileAtomically(dir / "summary.json", summaryJson(sc, result).dump(2) + "\n");
-  }
+  out.start = std::vector<double>(sc.start_x.data(), sc.start_x.data() + sc.start_x.size());
+  out.target = std::vector<double>(sc.target.position.data(),
+                                   sc.target.position.data() + sc.target.position.size());
+  if (keep) keepRun(*keep / sc.name, trajectoryCsv(result), summaryJson(sc, result));
 }
 
 }  // namespace
@@ -110,9 +115,7 @@ void runAt(const Sweep::Impl& p, RunContext& ctx, std::size_t i, SweepOutcome& o
     return;
   }
   try {
-    sweep_detail::visitScenario(*sc, [&](const auto& s, auto dof) {
-      runOne<decltype(dof)::value>(s, p.stuck, p.keep_runs_dir, out);
-    });
+    std::visit([&](const auto& s) { runOne(s, p.stuck, p.keep_runs_dir, out); }, *sc);
   } catch (const Error&) {
     throw;  // writing a kept run failed: the sweep cannot do what was asked
   } catch (const std::exception& e) {

@@ -96,7 +96,8 @@ std::string Sweep::Impl::runsCsvHeader() const {
   for (int i = 0; i < dof; ++i) fmt::format_to(out, ",target_{}", kAxis[i]);
   fmt::format_to(out, ",status,error,success,reached,time_to_reach,final_error,min_clearance,"
                       "collided,trap,trap_detected,stuck,navigation_time,max_path_deviation,"
-                      "path_length,torque_limit_exceeded,max_joint_limit_excursion,steps\n");
+                      "path_length,torque_limit_exceeded,max_joint_limit_excursion,steps");
+  fmt::format_to(out, "{}\n", chain ? ",final_rotation_error" : "");
   return fmt::to_string(buf);
 }
 
@@ -119,16 +120,19 @@ void Sweep::Impl::appendRunsCsvRow(fmt::memory_buffer& buf, std::size_t i,
   }
   fmt::format_to(out, ",{},{}", o.status, csvField(o.error));
   if (!ran) {
-    fmt::format_to(out, ",,,,,,,,,,,,,,,\n");
+    fmt::format_to(out, ",,,,,,,,,,,,,,,{}\n", chain ? "," : "");
     return;
   }
   const RunMetrics& m = o.metrics;
-  fmt::format_to(out, ",{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", flag(sweepSucceeded(o)),
+  fmt::format_to(out, ",{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", flag(sweepSucceeded(o)),
                  flag(m.reached), opt(m.time_to_reach), num(m.final_error), opt(m.min_clearance),
                  flag(sweepCollided(o)), flag(sweepTrapped(o)), flag(m.trap_detected),
                  flag(o.stuck && !m.reached), num(m.navigation_time), opt(m.max_path_deviation),
                  num(m.path_length), flag(m.torque_limit_exceeded),
                  num(m.max_joint_limit_excursion), m.steps);
+  // Arms from files: the pose's rotation error (empty without target.orientation).
+  if (chain) fmt::format_to(out, ",{}", opt(m.final_rotation_error));
+  fmt::format_to(out, "\n");
 }
 
 std::string Sweep::runsCsv(const SweepResult& result) const {
@@ -291,6 +295,7 @@ std::uintmax_t Sweep::expectedRunsCsvBytes() const {
   typical.metrics.max_path_deviation = x;
   typical.metrics.final_error = typical.metrics.navigation_time = typical.metrics.path_length = x;
   typical.metrics.max_joint_limit_excursion = x;
+  typical.metrics.final_rotation_error = x;  // a column of arms from files only
   typical.metrics.steps = 12345;
   typical.obstacles = 3;
   typical.start = typical.target = std::vector<double>(static_cast<std::size_t>(p.dof), x);

@@ -9,7 +9,9 @@ namespace impnav {
 namespace sweep_detail {
 
 ArmOf armOf(const AnyScenario& s) {
-  return visitScenario(s, [](const auto& x, auto dof) { return ArmOf{x.arm.name, dof()}; });
+  return visitScenario(
+      s, Overloaded{[](const ChainScenario& c) { return ArmOf{c.robot, 3, c.dof(), true}; },
+                    [](const auto& x, auto dof) { return ArmOf{x.arm.name, dof(), dof(), false}; }});
 }
 
 Columns columnsFor(const std::string& key, const std::vector<YAML::Node>& values) {

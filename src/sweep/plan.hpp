@@ -27,29 +27,29 @@ namespace impnav::sweep_detail {
 
 inline constexpr double kMaxRuns = 1e7;
 
-template <class S>
-struct ScenarioDof;
-template <int N>
-struct ScenarioDof<Scenario<N>> {
-  static constexpr int value = N;
+// Lambdas joined into one overload set (visitScenario's callers: one for a chain, one for N).
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
 };
 
-// The one place that turns a scenario of either arm into its number of joints: calls
-// `f(scenario, std::integral_constant<int, N>{})`. An arm from a file is refused (impnav::Error):
-// sweeps do not take those yet.
+// The one place that tells the kinds of scenario apart: calls `f(scenario, std::integral_constant<
+// int, N>{})` with N the task-space coordinates (2 or 3) for a thesis arm, and `f(chain)` for an
+// arm from a file (a URDF / MJCF or a bundled one; its tool point is 3-D).
 template <class F>
 decltype(auto) visitScenario(const AnyScenario& s, F&& f) {
-  if (const auto* c = std::get_if<ChainScenario>(&s))
-    throw Error(fmt::format("{}: robot: a sweep over an arm from a file ({}) is not supported yet",
-                            c->source, c->robot));
+  if (const auto* c = std::get_if<ChainScenario>(&s)) return f(*c);
   if (const auto* s2 = std::get_if<Scenario<2>>(&s)) return f(*s2, std::integral_constant<int, 2>{});
   return f(std::get<Scenario<3>>(s), std::integral_constant<int, 3>{});
 }
 
-// Which arm a scenario runs (a sweep runs one).
+// Which arm a scenario runs (a sweep runs one): its name (robot.model, or a file's stem), the
+// coordinates of its tool point and its joints.
 struct ArmOf {
   std::string name;
-  int dof = 0;
+  int dof = 0;     // task-space coordinates (runs.csv's start_*, target_*)
+  int joints = 0;
+  bool chain = false;  // an arm from a file
   bool operator==(const ArmOf&) const = default;
 };
 ArmOf armOf(const AnyScenario& s);
@@ -104,6 +104,7 @@ struct Sweep::Impl {
   std::string base_yaml;
   int dof = 3;
   std::string arm;  // the arm's name (robot.model)
+  bool chain = false;  // an arm from a file: runs.csv adds final_rotation_error
   bool target_is_map = false;
 
   std::vector<std::string> variant_names;

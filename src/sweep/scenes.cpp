@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <memory>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -11,6 +13,8 @@
 #include <fmt/format.h>
 
 #include "impnav/core/error.hpp"
+#include "impnav/model/chain_inverse_kinematics.hpp"
+#include "impnav/model/chain_kinematics.hpp"
 #include "impnav/model/inverse_kinematics.hpp"
 #include "impnav/model/kinematics.hpp"
 #include "impnav/model/model.hpp"
@@ -26,13 +30,21 @@ constexpr int kPointTries = 100000;      // draws for one start or target point
 constexpr int kObstacleTries = 100;      // draws for one obstacle before the scene is redrawn
 constexpr int kTargetPathSamples = 200;  // checked positions of a moving target
 
+// What drawing a scene needs of the base scenario and its arm. `usable` says whether a tool
+// point can be an endpoint: reachable (on the closed-form IK branch of a thesis arm, by the
+// numerical IK of an arm from a file), at least joint_margin inside the joint limits and away from
+// singularities (smallest singular value of J at least min_singular_value). `reach_lo`/`reach_hi`
+// bound the arm's workspace (the default region of the endpoints).
 template <int N>
 struct SceneContext {
-  const Scenario<N>& base;
-  const Model<N>& model;
+  Vec<N> start_x;
+  Target<N> target;
+  double duration = 0.0;
   const SceneSpec& spec;
   double margin;
   bool target_is_map;
+  std::function<bool(const Vec<N>&)> usable;
+  Vec<N> reach_lo, reach_hi;
 };
 
 template <int N>
@@ -42,27 +54,81 @@ Vec<N> fromStd(const std::vector<double>& v) {
   return out;
 }
 
-// A tool point drawn in the region, reachable on the IK branch, at least joint_margin inside the
-// joint limits and away from singularities.
+// The smallest singular value of a 3 x n (or N x N) Jacobian [m/rad].
+template <class Jac>
+double smallestSingularValue(const Jac& J) {
+  using M = Eigen::Matrix<double, Jac::RowsAtCompileTime, Jac::RowsAtCompileTime>;
+  Eigen::SelfAdjointEigenSolver<M> eig;
+  eig.computeDirect(M(J * J.transpose()), Eigen::EigenvaluesOnly);
+  return std::sqrt(std::max(eig.eigenvalues()[0], 0.0));
+}
+
+// A thesis arm: the closed-form IK on its branch.
+template <int N>
+SceneContext<N> thesisContext(const Scenario<N>& base, const Model<N>& model,
+                              const SceneSpec& sp, double margin, bool target_is_map) {
+  SceneContext<N> c{base.start_x, base.target, base.duration, sp, margin, target_is_map, {},
+                    Vec<N>::Zero(), Vec<N>::Zero()};
+  c.usable = [&model, &sp](const Vec<N>& x) {
+    Vec<N> q;
+    if (!inverseKinematicsUnchecked(model, x, q)) return false;
+    for (int i = 0; i < N; ++i)
+      if (q[i] < model.params.q_min[i] + sp.joint_margin ||
+          q[i] > model.params.q_max[i] - sp.joint_margin)
+        return false;
+    return smallestSingularValue(toolJacobian(model, q)) >= sp.min_singular_value;
+  };
+  const ArmParameters<N>& a = model.params;
+  double reach = 0.0;
+  for (int i = (N == 3 ? 1 : 0); i < N; ++i) reach += a.links[static_cast<std::size_t>(i)].length;
+  c.reach_lo = Vec<N>::Constant(-reach);
+  c.reach_hi = Vec<N>::Constant(reach);
+  if constexpr (N == 3) {
+    c.reach_lo[2] += a.base_height;
+    c.reach_hi[2] += a.base_height;
+  }
+  return c;
+}
+
+// An arm from a file: the scenario's own numerical IK (seeded as the loader seeds it: robot.home,
+// else the middle of the joint ranges); its reach is the sum of the distances between successive
+// joint origins and on to the tool point, around the first joint's origin.
+SceneContext<3> chainContext(const ChainScenario& base, const SceneSpec& sp, double margin,
+                             bool target_is_map) {
+  SceneContext<3> c{base.start_x, base.target, base.duration, sp, margin, target_is_map, {},
+                    Vec3::Zero(), Vec3::Zero()};
+  const std::shared_ptr<const Chain> chain = base.chain;
+  const ChainVec seed = base.home.size() == chain->dof ? base.home : chainMidRange(*chain);
+  c.usable = [chain, seed, &sp](const Vec3& x) {
+    const ChainIkResult ik = chainInverseKinematics(*chain, x, seed);
+    if (!ik.converged) return false;
+    for (int i = 0; i < chain->dof; ++i) {
+      const ChainJoint& j = chain->joints[static_cast<std::size_t>(i)];
+      if (ik.q[i] < j.q_min + sp.joint_margin || ik.q[i] > j.q_max - sp.joint_margin) return false;
+    }
+    ChainData d = makeChainData(*chain);
+    chainKinematics(*chain, d, ik.q);
+    chainJacobians(*chain, d);
+    return smallestSingularValue(d.J) >= sp.min_singular_value;
+  };
+  ChainData d = makeChainData(*chain);
+  chainKinematics(*chain, d, ChainVec::Zero(chain->dof));
+  double reach = 0.0;
+  for (int i = 1; i < chain->dof; ++i) reach += (d.p[i] - d.p[i - 1]).norm();
+  reach += (d.tool_p - d.p[chain->dof - 1]).norm();
+  c.reach_lo = d.p[0] - Vec3::Constant(reach);
+  c.reach_hi = d.p[0] + Vec3::Constant(reach);
+  return c;
+}
+
+// A tool point drawn in the region that `usable` accepts.
 template <int N>
 std::optional<Vec<N>> drawPoint(Rng& rng, const SceneContext<N>& c, const Vec<N>& lo,
                                 const Vec<N>& hi) {
   for (int k = 0; k < kPointTries; ++k) {
     Vec<N> x;
     for (int i = 0; i < N; ++i) x[i] = toMicrons(rng.uniform(lo[i], hi[i]));
-    Vec<N> q;
-    if (!inverseKinematicsUnchecked(c.model, x, q)) continue;
-    bool ok = true;
-    for (int i = 0; i < N; ++i)
-      ok = ok && q[i] >= c.model.params.q_min[i] + c.spec.joint_margin &&
-           q[i] <= c.model.params.q_max[i] - c.spec.joint_margin;
-    if (!ok) continue;
-    const Mat<N> J = toolJacobian(c.model, q);
-    Eigen::SelfAdjointEigenSolver<Mat<N>> eig;
-    eig.computeDirect(Mat<N>(J * J.transpose()), Eigen::EigenvaluesOnly);
-    const double sigma = std::sqrt(std::max(eig.eigenvalues()[0], 0.0));
-    if (sigma < c.spec.min_singular_value) continue;
-    return x;
+    if (c.usable(x)) return x;
   }
   return std::nullopt;
 }
@@ -105,19 +171,9 @@ bool clearOf(const Vec<N>& c, double need, const Vec<N>& start, const Target<N>&
 template <int N>
 std::pair<Vec<N>, Vec<N>> endpointRegion(const SceneContext<N>& c) {
   const SceneSpec& sp = c.spec;
-  Vec<N> lo = Vec<N>::Zero(), hi = Vec<N>::Zero();
-  if (!sp.endpoints) return {lo, hi};
+  if (!sp.endpoints) return {Vec<N>::Zero(), Vec<N>::Zero()};
   if (!sp.region_min.empty()) return {fromStd<N>(sp.region_min), fromStd<N>(sp.region_max)};
-  const ArmParameters<N>& a = c.model.params;
-  double reach = 0.0;
-  for (int i = (N == 3 ? 1 : 0); i < N; ++i) reach += a.links[static_cast<std::size_t>(i)].length;
-  lo = Vec<N>::Constant(-reach);
-  hi = Vec<N>::Constant(reach);
-  if constexpr (N == 3) {
-    lo[2] += a.base_height;
-    hi[2] += a.base_height;
-  }
-  return {lo, hi};
+  return {c.reach_lo, c.reach_hi};
 }
 
 // Places the scene's obstacles across the segment start -> target; false when one could not be
@@ -189,13 +245,13 @@ std::optional<std::pair<SweepScene, std::vector<Edit>>> drawScene(
   Rng rng(seed, kStreamScene, index);
   const SceneSpec& sp = c.spec;
   const auto [lo, hi] = endpointRegion<N>(c);
-  double horizon = c.base.duration;
-  if (c.base.target.motion == TargetMotion::circle && c.base.target.omega != 0.0)
-    horizon = std::min(horizon, 2.0 * kPi / std::abs(c.base.target.omega));
+  double horizon = c.duration;
+  if (c.target.motion == TargetMotion::circle && c.target.omega != 0.0)
+    horizon = std::min(horizon, 2.0 * kPi / std::abs(c.target.omega));
 
   for (long attempt = 1; attempt <= sp.attempts; ++attempt) {
-    Vec<N> start = c.base.start_x;
-    Target<N> target = c.base.target;
+    Vec<N> start = c.start_x;
+    Target<N> target = c.target;
     if (sp.endpoints) {
       const std::optional<Vec<N>> a = drawPoint<N>(rng, c, lo, hi);
       const std::optional<Vec<N>> b = a ? drawPoint<N>(rng, c, lo, hi) : std::nullopt;
@@ -312,10 +368,8 @@ void generateScenes(const yaml::Reader& r, const yaml::Value& s, const SceneSpec
   p.scene_edits.resize(count);
   std::vector<std::string> failures(count);
   const std::string scene_origin = fmt::format("{}: scenes", p.origin);
-  visitScenario(base, [&](const auto& bsc, auto dof) {
-    constexpr int N = decltype(dof)::value;
-    const Model<N> model = buildModel(bsc.arm);
-    const SceneContext<N> ctx{bsc, model, sp, p.margin, p.target_is_map};
+  auto draw = [&](const auto& ctx) {
+    constexpr int N = std::decay_t<decltype(ctx.start_x)>::RowsAtCompileTime;
     parallelFor(0, count, p.threads, [&] { return YAML::Load(p.base_yaml); },
                 [&](YAML::Node& base_node, std::size_t i) {  // scene i: stream (seed, scene, i)
                   std::string reason;
@@ -327,7 +381,14 @@ void generateScenes(const yaml::Reader& r, const yaml::Value& s, const SceneSpec
                     failures[i] = reason.empty() ? "no valid scene" : reason;
                   }
                 });
-  });
+  };
+  visitScenario(base, Overloaded{
+      [&](const ChainScenario& bsc) { draw(chainContext(bsc, sp, p.margin, p.target_is_map)); },
+      [&](const auto& bsc, auto dof) {
+        constexpr int N = decltype(dof)::value;
+        const Model<N> model = buildModel(bsc.arm);
+        draw(thesisContext<N>(bsc, model, sp, p.margin, p.target_is_map));
+      }});
   for (std::size_t i = 0; i < failures.size(); ++i)
     if (!failures[i].empty())
       r.fail(s, fmt::format("scene {}: no valid scene after {} attempts: {}", i, sp.attempts,

@@ -95,12 +95,26 @@ void SpecParser::readBase(const yaml::Map& top) {
                                yaml::describe(entry.node)));
   }
   if (!base_.IsMap()) r_.fail(entry, "the scenario is not a mapping");
+  // An arm's file is relative to the scenario it is written in (the base file, or the SPEC for
+  // an inline base); the runs are parsed from text, so it is made absolute here.
+  if (YAML::Node robot = base_["robot"]; robot.IsMap() && robot["file"] && robot["file"].IsScalar()) {
+    const std::filesystem::path given = robot["file"].Scalar();
+    if (!given.empty() && given.is_relative()) {
+      const std::filesystem::path from =
+          entry.node.IsScalar() ? std::filesystem::path(entry.node.Scalar()) : std::filesystem::path(p_.origin);
+      std::filesystem::path dir = from.parent_path();
+      if (entry.node.IsScalar() && from.is_relative())
+        dir = std::filesystem::path(p_.origin).parent_path() / dir;
+      robot["file"] = std::filesystem::absolute(dir / given).lexically_normal().string();
+    }
+  }
   base_["name"] = "base";
   p_.base_yaml = dumpYaml(base_);
   base_sc_ = checkedScenario(r_, p_.base_yaml, entry,
                              entry.node.IsMap() ? entry.node : YAML::Node());
   p_.dof = armOf(*base_sc_).dof;
   p_.arm = armOf(*base_sc_).name;
+  p_.chain = armOf(*base_sc_).chain;
   p_.target_is_map = base_["target"].IsMap();
 }
 
@@ -172,6 +186,8 @@ Path SpecParser::sweptPath(const yaml::Value& entry, const std::string& key) con
   if (path->front().key == "name") r_.fail(entry, "the runs' names are set by the sweep");
   if (path->front().key == "robot" && path->size() >= 2 && (*path)[1].key == "model")
     r_.fail(entry, "a sweep runs one arm; robot.model cannot be swept (one SPEC per arm)");
+  if (path->front().key == "robot" && path->size() >= 2 && (*path)[1].key == "file")
+    r_.fail(entry, "a sweep runs one arm; robot.file cannot be swept (one SPEC per arm)");
   return *path;
 }
 

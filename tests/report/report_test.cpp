@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 
@@ -198,6 +200,31 @@ TEST(Report, LinksTheViewOfARunThatHasOne) {
   EXPECT_NE(html.find("<a href=\"../runs/sphere/view.html\">3-D view of the run</a>"),
             std::string::npos);
   EXPECT_EQ(html.find("runs/line/view.html"), std::string::npos);
+}
+
+// A pose run (an arm from a file with target.orientation) shows its final rotation error in the
+// summary line and the run's table; a run whose summary has null there (no orientation) does not.
+TEST(Report, ShowsTheFinalRotationErrorOfAPoseRun) {
+  const fs::path root = fs::path(IMPNAV_TEST_TMP) / "report_rotation";
+  const fs::path runs = makeRuns(root);
+  auto setField = [&](const std::string& run, const nlohmann::json& value) {
+    nlohmann::json j = nlohmann::json::parse(slurp(runs / run / "summary.json"));
+    j["final_rotation_error"] = value;
+    std::ofstream(runs / run / "summary.json") << j.dump(2);
+  };
+  setField("sphere", 0.0123);
+  setField("line", nullptr);
+  const Manifest m = parseManifest(kManifest, "test-figures.yaml");
+  ReportOptions o;
+  o.draw_overlays = false;
+  writeReport(m, runs, root / "report", o);
+  const std::string html = slurp(root / "report" / "index.html");
+  EXPECT_NE(html.find("final rotation error 0.0123 rad"), std::string::npos);
+  const std::string cell = "<span>final rotation error</span><b>0.0123 rad</b>";
+  const auto at = html.find(cell);
+  EXPECT_NE(at, std::string::npos);
+  EXPECT_EQ(html.find("<span>final rotation error</span>", at + 1), std::string::npos);
+  EXPECT_EQ(html.find("<span>final rotation error</span>"), at);
 }
 
 }  // namespace

@@ -4,10 +4,12 @@
 #include <atomic>
 #include <filesystem>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
 
+#include "impnav/sim/chain_simulate.hpp"
 #include "sweep/sweep_test_support.hpp"
 
 namespace impnav {
@@ -156,6 +158,101 @@ TEST(Sweep, StreamedRunsCsvIsTheSameForAnyThreadCountAndAStopKeepsAPrefix) {
   EXPECT_EQ(a["partial"], true);
   EXPECT_EQ(a["planned_runs"], 20);
   EXPECT_EQ(a["runs"].get<std::size_t>(), r.finished);
+}
+
+// An arm from a file (the bundled Panda) sweeps like a thesis arm: the same key paths (start
+// joints or point, target position and orientation, gains), one row per run, the same bytes for
+// one and two threads, every row the run's own simulation, and a start out of reach counted as an
+// invalid run with the loader's reason.
+TEST(SweepChain, PandaRunsAreTheirScenariosSimulationsForAnyThreadCount) {
+  SweepOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const Sweep s = Sweep::parse(kPanda, "panda.yaml", one);
+  ASSERT_EQ(s.runCount(), 16u);  // 2 variants x (2 starts x 2 gains) x 2 samples
+  const SweepResult r = s.run();
+  const std::string csv = s.runsCsv(r);
+  EXPECT_EQ(csv, csvOf(kPanda, 2));
+  const auto rows = parseCsv(csv);
+  ASSERT_EQ(rows.size(), 17u);
+  const auto& h = rows[0];
+  EXPECT_EQ(h.back(), "final_rotation_error");  // arms from files only
+  EXPECT_EQ(csvOf(kSmall, 1).find("final_rotation_error"), std::string::npos);
+  int valid = 0, pose = 0;
+  for (std::size_t i = 0; i < r.outcomes.size(); ++i) {
+    const SweepOutcome& o = r.outcomes[i];
+    const auto& row = rows[i + 1];
+    ASSERT_EQ(row.size(), h.size()) << i;
+    const bool far_start = row[column(h, "start")].rfind("[", 0) == 0;  // the point, not joints
+    if (far_start) {  // the IK cannot reach (2, 0, 0.5): not run, the loader's reason kept
+      EXPECT_EQ(o.status, 2) << i;
+      EXPECT_EQ(o.error.rfind("start: ", 0), 0u) << o.error;
+      EXPECT_EQ(row[column(h, "reached")], "");
+      EXPECT_EQ(row[column(h, "final_rotation_error")], "");
+      continue;
+    }
+    ++valid;
+    ASSERT_EQ(o.status, 0) << i << ": " << o.error;
+    const ChainScenario sc = std::get<ChainScenario>(parseScenario(s.scenarioYaml(i), "run"));
+    EXPECT_EQ(sc.robot, "panda");
+    const ChainSimResult direct = simulate(sc);
+    EXPECT_EQ(o.metrics.final_error, direct.metrics.final_error) << i;
+    EXPECT_EQ(o.metrics.path_length, direct.metrics.path_length) << i;
+    EXPECT_EQ(o.metrics.steps, direct.metrics.steps) << i;
+    EXPECT_EQ(o.metrics.final_rotation_error, direct.metrics.final_rotation_error) << i;
+    EXPECT_EQ(row[column(h, "target_x")], fmt::format("{}", sc.target.position.x()));
+    EXPECT_EQ(row[column(h, "start_z")], fmt::format("{}", sc.start_x.z()));
+    const bool is_pose = s.variants()[s.variantOf(i)] == "pose";
+    EXPECT_EQ(sc.target_orientation.has_value(), is_pose) << i;
+    EXPECT_EQ(o.metrics.final_rotation_error.has_value(), is_pose) << i;
+    EXPECT_EQ(row[column(h, "final_rotation_error")].empty(), !is_pose) << i;
+    pose += is_pose;
+    // The swept values reached the scenario.
+    EXPECT_EQ(fmt::format("{}", sc.controller.stiffness), row[column(h, "controller.stiffness")]);
+  }
+  EXPECT_EQ(valid, 8);
+  EXPECT_EQ(pose, 4);
+  const nlohmann::json a = nlohmann::json::parse(s.aggregateJson(r));
+  EXPECT_EQ(a["invalid_runs"], 8);
+  EXPECT_EQ(a["valid_runs"], 8);
+  EXPECT_EQ(a["variants"]["pose"]["valid_runs"], 4);
+}
+
+// --keep-runs writes a chain run's own files (the pose columns with an orientation), and an
+// arm's file given relative to the SPEC is found whatever the runs' names.
+TEST(SweepChain, KeptRunsOfAnArmFromARelativeFile) {
+  const fs::path dir = fs::path(IMPNAV_TEST_TMP) / ("sweep_chain_keep-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  SweepOptions o;
+  o.threads = 2;
+  o.keep_runs_dir = dir / "runs";
+  const std::string spec = R"(
+base:
+  robot: {file: ../../robots/panda.urdf, tool: panda_hand_tcp}
+  start: {joints: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]}
+  target: {position: [0.45, 0.15, 0.40], orientation: {rpy: [3.14159265358979, 0, 0]}}
+  simulation: {duration: 0.1}
+grid:
+  target.orientation.rpy[2]: [0.0, 0.3]
+)";
+  const Sweep s = Sweep::parse(spec, (fs::path(IMPNAV_SOURCE_DIR) / "tests" / "sweep" / "x.yaml").string(), o);
+  const SweepResult r = s.run();
+  ASSERT_EQ(r.outcomes.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    ASSERT_EQ(r.outcomes[i].status, 0) << r.outcomes[i].error;
+    const fs::path run = dir / "runs" / fmt::format("run{:06}-base", i);
+    const nlohmann::json summary = nlohmann::json::parse(slurp(run / "summary.json"));
+    EXPECT_EQ(summary["robot"], "panda");  // the file's stem
+    EXPECT_TRUE(fs::exists(summary["robot_file"].get<std::string>()));
+    EXPECT_EQ(summary["final_rotation_error"].get<double>(),
+              *r.outcomes[i].metrics.final_rotation_error);
+    const std::string csv = slurp(run / "trajectory.csv");
+    EXPECT_NE(csv.find(",q7,"), std::string::npos);
+    EXPECT_NE(csv.find(",rot_error"), std::string::npos);
+  }
+  // The two orientations differ: so do the runs.
+  EXPECT_NE(r.outcomes[0].metrics.final_rotation_error, r.outcomes[1].metrics.final_rotation_error);
+  fs::remove_all(dir);
 }
 
 }  // namespace

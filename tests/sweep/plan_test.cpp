@@ -19,8 +19,6 @@ TEST(Sweep, ARunOfABaseFileIsThatFilesScenario) {
   int checked = 0;
   for (const auto& e : fs::directory_iterator(examples)) {
     if (e.path().extension() != ".yaml") continue;
-    // Arms from files: sweeps do not take them yet.
-    if (std::holds_alternative<ChainScenario>(loadScenario(e.path()))) continue;
     const Sweep s = Sweep::parse("base: " + e.path().string() + "\n", "roundtrip.yaml");
     const std::string text = s.scenarioYaml(0);
     const AnyScenario a = loadScenario(e.path());
@@ -28,8 +26,25 @@ TEST(Sweep, ARunOfABaseFileIsThatFilesScenario) {
     ASSERT_EQ(a.index(), b.index()) << e.path();
     std::visit([&](const auto& x) {
       using S = std::decay_t<decltype(x)>;
-      if constexpr (!std::is_same_v<S, ChainScenario>) {
       const S& y = std::get<S>(b);
+      if constexpr (std::is_same_v<S, ChainScenario>) {  // an arm from a file
+        EXPECT_EQ(x.robot, y.robot) << e.path();
+        EXPECT_EQ(x.robot_file, y.robot_file) << e.path();
+        EXPECT_EQ(x.dof(), y.dof()) << e.path();
+        EXPECT_EQ(x.start_q, y.start_q) << e.path();
+        EXPECT_EQ(x.target.position, y.target.position) << e.path();
+        EXPECT_EQ(x.target_orientation.has_value(), y.target_orientation.has_value());
+        if (x.target_orientation) {
+          EXPECT_EQ(x.target_orientation->coeffs(), y.target_orientation->coeffs()) << e.path();
+        }
+        EXPECT_EQ(x.controller.stiffness, y.controller.stiffness) << e.path();
+        EXPECT_EQ(x.controller.orientation.stiffness, y.controller.orientation.stiffness);
+        EXPECT_EQ(x.controller.posture, y.controller.posture) << e.path();
+        EXPECT_EQ(x.controller.nullspace_stiffness, y.controller.nullspace_stiffness);
+        EXPECT_EQ(x.dt, y.dt) << e.path();
+        EXPECT_EQ(x.duration, y.duration) << e.path();
+        EXPECT_EQ(x.tolerance, y.tolerance) << e.path();
+      } else {
       EXPECT_EQ(x.description, y.description) << e.path() << "\n" << text;
       EXPECT_EQ(x.start_q, y.start_q) << e.path();
       EXPECT_EQ(x.target.position, y.target.position) << e.path();

@@ -129,5 +129,57 @@ variants:
   }
 }
 
+// Scenes for an arm from a file (the Panda): endpoints the numerical IK reaches inside the
+// joint margin and away from singular poses, spheres clear of them, the same scenes for one and
+// two threads, and every scene a valid run.
+TEST(SweepChain, PandaScenesHaveReachableEndpointsAndClearObstacles) {
+  const std::string spec = R"(
+seed: 4
+base:
+  robot: {model: panda}
+  start: [0.40, -0.15, 0.40]
+  target: [0.45, 0.15, 0.40]
+  simulation: {duration: 0.1}
+scenes:
+  count: 4
+  obstacles: [1, 2]
+  radius: [0.02, 0.04]
+  endpoints:
+    region: {min: [0.3, -0.3, 0.2], max: [0.6, 0.3, 0.6]}
+    distance: [0.15, 0.35]
+    joint_margin: 0.2
+)";
+  SweepOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const Sweep s = Sweep::parse(spec, "panda-scenes.yaml", one);
+  EXPECT_EQ(s.scenesJson(), Sweep::parse(spec, "panda-scenes.yaml", two).scenesJson());
+  EXPECT_DOUBLE_EQ(s.sceneMargin(), 0.002);  // no repulsion: the tolerance
+  ASSERT_EQ(s.scenes().size(), 4u);
+  const SweepResult r = s.run();
+  for (std::size_t i = 0; i < 4; ++i) {
+    const SweepScene& sc = s.scenes()[i];
+    ASSERT_EQ(sc.start.size(), 3u);
+    const Vec3 a(sc.start[0], sc.start[1], sc.start[2]), b(sc.target[0], sc.target[1], sc.target[2]);
+    EXPECT_GE((b - a).norm(), 0.15);
+    EXPECT_LE((b - a).norm(), 0.35);
+    EXPECT_NE(sc.start, (std::vector<double>{0.40, -0.15, 0.40}));  // drawn, not the base's
+    for (const SweepScene::Ball& o : sc.obstacles) {
+      const Vec3 c(o.center[0], o.center[1], o.center[2]);
+      EXPECT_GE((c - a).norm(), o.radius + s.sceneMargin());
+      EXPECT_GE((c - b).norm(), o.radius + s.sceneMargin());
+    }
+    const ChainScenario run = std::get<ChainScenario>(parseScenario(s.scenarioYaml(i), "run"));
+    EXPECT_EQ(run.obstacles.size(), sc.obstacles.size());
+    EXPECT_LT((run.start_x - a).norm(), 1e-9);
+    for (int j = 0; j < run.dof(); ++j) {  // the start's joints inside the margin
+      const ChainJoint& jt = run.chain->joints[static_cast<std::size_t>(j)];
+      EXPECT_GE(run.start_q[j], jt.q_min + 0.2 - 1e-12) << "scene " << i << " q" << j + 1;
+      EXPECT_LE(run.start_q[j], jt.q_max - 0.2 + 1e-12) << "scene " << i << " q" << j + 1;
+    }
+    EXPECT_EQ(r.outcomes[i].status, 0) << r.outcomes[i].error;
+  }
+}
+
 }  // namespace
 }  // namespace impnav

@@ -138,7 +138,7 @@ TEST(Sweep, BundledSpecsLoad) {
   const fs::path dir = fs::path(IMPNAV_SOURCE_DIR) / "scenarios" / "bench";
   const std::vector<std::pair<std::string, std::size_t>> expected = {
       {"clutter-elbow3.yaml", 4000}, {"clutter-planar2.yaml", 4000},
-      {"gain-study-elbow3.yaml", 4000}};
+      {"gain-study-elbow3.yaml", 4000}, {"panda-poses.yaml", 600}};
   for (const auto& [file, runs] : expected) {
     const Sweep s = Sweep::load(dir / file);
     EXPECT_EQ(s.runCount(), runs) << file;
@@ -175,6 +175,43 @@ TEST(SweepIssue18, BaseFileIsReadWithTheScenarioLoadersChecks) {
   expectSpecError("base: /dev/zero\n", {"base: /dev/zero: is not a regular file", "(line 1)"});
   expectSpecError("base: /\n", {"base: /: is a directory, not a scenario file"});
   expectSpecError("base: no-such-file.yaml\n", {"base: ", "no-such-file.yaml", "cannot read"});
+}
+
+// An arm from a file: its file relative to the base file that names it (not to the SPEC), one
+// arm per sweep, and a typo in a key path a SPEC error as for the thesis arms.
+TEST(SweepChain, ArmFileRelativeToTheBaseFileAndOneArmPerSweep) {
+  const fs::path dir = fs::path(IMPNAV_TEST_TMP) / ("sweep_chain_spec-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "arms");
+  fs::create_directories(dir / "scen");
+  fs::copy_file(fs::path(IMPNAV_SOURCE_DIR) / "robots" / "panda.urdf", dir / "arms" / "arm.urdf");
+  std::ofstream(dir / "scen" / "base.yaml") << R"(
+robot: {file: ../arms/arm.urdf, tool: panda_hand_tcp}
+start: {joints: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]}
+target: [0.45, 0.15, 0.40]
+simulation: {duration: 0.05}
+)";
+  std::ofstream(dir / "spec.yaml") << "base: scen/base.yaml\ngrid:\n  start.joints[0]: [0.0, 0.2]\n";
+  const Sweep s = Sweep::load(dir / "spec.yaml");
+  ASSERT_EQ(s.runCount(), 2u);
+  const ChainScenario run = std::get<ChainScenario>(parseScenario(s.scenarioYaml(1), "run"));
+  EXPECT_EQ(fs::path(run.robot_file), (dir / "arms" / "arm.urdf").lexically_normal());
+  EXPECT_EQ(run.robot, "arm");
+  EXPECT_EQ(run.start_q[0], 0.2);
+  const SweepResult r = s.run();
+  EXPECT_EQ(r.outcomes[1].status, 0) << r.outcomes[1].error;
+
+  const std::string panda = R"(
+base:
+  robot: {model: panda}
+  start: {joints: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]}
+  target: [0.45, 0.15, 0.40]
+)";
+  expectSpecError(panda + "grid: {robot.file: [x.urdf]}\n", {"grid.robot.file", "cannot be swept"});
+  expectSpecError(panda + "variants: [{name: u, robot.model: ur5e}]\n", {"variants[0]"});
+  expectSpecError(panda + "grid: {controller.stifness: [1, 2]}\n",
+                  {"grid.controller.stifness", "unknown key"});
+  fs::remove_all(dir);
 }
 
 }  // namespace

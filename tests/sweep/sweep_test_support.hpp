@@ -50,6 +50,30 @@ variants:
     controller: {navigation: {gain: 1.0}}
 )";
 
+// The bundled Panda (an arm from a file): a grid of gains, random target points, a pose variant
+// (target.orientation added by key path) and a start out of reach (invalid runs). Short runs.
+inline constexpr const char* kPanda = R"(
+name: panda
+seed: 3
+base:
+  robot: {model: panda}
+  start: {joints: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]}
+  target: {position: [0.45, 0.15, 0.40]}
+  controller: {stiffness: 9.0, damping: 6.0}
+  simulation: {dt: 0.004, duration: 0.3}
+grid:
+  start: [{joints: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]}, [2.0, 0.0, 0.5]]
+  controller.stiffness: [9, 25]
+random:
+  samples: 2
+  target.position: {uniform: [[0.40, 0.05, 0.35], [0.50, 0.20, 0.45]]}
+variants:
+  - name: point
+  - name: pose
+    target.orientation: {rpy: [3.14159265358979, 0, 0.4]}
+    controller.orientation: {stiffness: 9.0, damping: 6.0}
+)";
+
 inline std::string csvOf(const std::string& spec, int threads,
                          std::optional<std::uint64_t> seed = {}) {
   SweepOptions o;

@@ -90,7 +90,10 @@ class ChainTrajectoryCsvWriter final : public ChainTrajectorySink {
   bool orientation_;
 };
 
-// About how many bytes trajectory.csv of `rows` rows takes (an upper estimate) [bytes].
-std::uint64_t expectedTrajectoryBytes(int dof, bool obstacles, long rows);
+// About how many bytes trajectory.csv of `rows` rows takes (an upper estimate) [bytes];
+// `orientation`: an arm from a file with a pose target (the columns quat_*, target_quat_*,
+// rot_error).
+std::uint64_t expectedTrajectoryBytes(int dof, bool obstacles, long rows,
+                                      bool orientation = false);
 
 }  // namespace impnav
