@@ -50,8 +50,8 @@ std::vector<Line> polylines(const std::string& gp, const std::string& name) {
 }
 
 // A 3-D run whose summary lists one obstacle of each kind (the second one moving).
-fs::path writeRun(const nlohmann::json& obstacles) {
-  const fs::path dir = fs::path(IMPNAV_TEST_TMP) / "report_plot_shapes";
+fs::path writeRun(const std::string& name, const nlohmann::json& obstacles) {
+  const fs::path dir = fs::path(IMPNAV_TEST_TMP) / "report_plot_shapes" / name;
   fs::remove_all(dir);
   testing::SynthRun run = testing::spatialAroundSphere("shapes");
   run.duration = 2.0;
@@ -73,7 +73,7 @@ TEST(PlotShapes, EachShapeIsDrawnByItsOutlineInTheProjectionsAndTheView) {
     {"shape": "plane", "point": [0, 0, 0.1], "normal": [0, 0, 1]},
     {"center": [0.4, 0.0, 0.25], "radius": 0.05}
   ])");
-  const fs::path dir = writeRun(obstacles);
+  const fs::path dir = writeRun("each_shape", obstacles);
   PlotOptions o;
   o.png = false;
   const PlotResult pr = plotRun(dir, o);  // gnuplot draws it (a bad script would throw)
@@ -134,7 +134,7 @@ TEST(PlotShapes, EachShapeIsDrawnByItsOutlineInTheProjectionsAndTheView) {
 }
 
 TEST(PlotShapes, AMovingSphereIsDrawnAtItsEndToo) {
-  const fs::path dir = writeRun(nlohmann::json::parse(
+  const fs::path dir = writeRun("moving_sphere", nlohmann::json::parse(
       R"([{"center": [0.4, 0.0, 0.25], "radius": 0.05, "velocity": [0.0, 0.0, -0.05]}])"));
   PlotOptions o;
   o.png = false;
