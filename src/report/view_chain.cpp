@@ -43,8 +43,12 @@ Chain runChain(const in_json& summary, const fs::path& summary_file) {
     throw Error(fmt::format("{}: robot_file: {}", summary_file.string(), e.what()));
   }
   throw Error(fmt::format("{}: robot_file '{}': no such file (the view reads the arm's "
-                          "kinematics and collision shapes from it)",
-                          summary_file.string(), file));
+                          "kinematics and collision shapes from it{})",
+                          summary_file.string(), file,
+                          fs::path(file).is_relative()
+                              ? "; a relative path is relative to the folder the run was made "
+                                "in: run impnav view there"
+                              : ""));
 }
 
 json point(const Vec3& p) { return {position(p.x()), position(p.y()), position(p.z())}; }
