@@ -20,6 +20,8 @@
 #include "impnav/model/chain_kinematics.hpp"
 #include "impnav/model/chain_loader.hpp"
 #include "impnav/model/chain_shapes.hpp"
+#include "impnav/report/manifest.hpp"
+#include "impnav/report/report.hpp"
 #include "impnav/report/view.hpp"
 #include "support/cli_run.hpp"
 
@@ -301,6 +303,34 @@ TEST(ViewChain, ClosestLinkPerFrameWithQuotedNames) {
   }
   // The columns before it still read as numbers: the quoted comma did not shift them.
   EXPECT_EQ(j["frames"], lines.size() - 1);
+}
+
+// The thesis-figures report links a chain run's view as any run's.
+TEST(ViewChain, TheReportLinksAChainRunsView) {
+  const fs::path dir = runOf(kPanda, "report");
+  const fs::path script = dir.parent_path() / "viewer.js";
+  std::ofstream(script) << "/* viewer */";
+  ViewOptions o;
+  o.viewer_script = script;
+  writeView(dir, o);
+  const Manifest m = parseManifest(R"yaml(
+figures:
+  - id: panda
+    figures: "-"
+    title: "Panda reaches"
+    claim: "it moves"
+    runs: [panda_view]
+    checks:
+      - {metric: final_error, op: "<", value: 1.0}
+)yaml", "chain-figures.yaml");
+  ReportOptions ro;
+  ro.draw_overlays = false;
+  ro.draw_missing = false;  // no gnuplot: the link is what is tested
+  const fs::path out = dir.parent_path() / "report";
+  writeReport(m, dir.parent_path(), out, ro);
+  const std::string html = testing::slurp(out / "index.html");
+  EXPECT_NE(html.find("<a href=\"../panda_view/view.html\">3-D view of the run</a>"),
+            std::string::npos);
 }
 
 TEST(ViewChain, RunsThatDoNotBelongToTheirArmAreRefused) {
