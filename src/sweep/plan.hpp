@@ -32,6 +32,9 @@ template <class... F>
 struct Overloaded : F... {
   using F::operator()...;
 };
+// Debian 12's clang 14 has no aggregate deduction (P1816): the guide says it.
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
 
 // The one place that tells the kinds of scenario apart: calls `f(scenario, std::integral_constant<
 // int, N>{})` with N the task-space coordinates (2 or 3) for a thesis arm, and `f(chain)` for an
