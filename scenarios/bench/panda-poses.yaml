@@ -1,6 +1,6 @@
 # Grasp poses for an arm from a file: the bundled Panda sent from a tilted gripper to 100 random
 # tool points in front of it, each pointing straight down at a random yaw, with and without the
-# null-space posture, and at three orientation gains (600 runs, about 10 s on 2 cores). runs.csv
+# null-space posture, and at three orientation gains (600 runs, 13 s of CPU). runs.csv
 # holds every run's target, time_to_reach and final_rotation_error; a target the IK cannot reach
 # within the joint limits is an invalid run (status 2) with the reason (docs/sweeps.md).
 #
