@@ -130,7 +130,7 @@ std::string writePictures(const std::filesystem::path& dir, const std::vector<Pr
     }
   }
   std::string script =
-      "set terminal pngcairo size 1200,460 font 'sans,10'\nset output 'success.png'\n"
+      "set terminal pngcairo size 1200,460 font 'sans,10' noenhanced\nset output 'success.png'\n"
       "set multiplot layout 1," + std::to_string(std::max<std::size_t>(rate.size(), 1)) + "\n"
       "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.85 border -1\n"
       "set yrange [0:100]\nset ylabel 'success [%]'\nset key top right font 'sans,8'\nset grid ytics\n";
@@ -156,7 +156,7 @@ std::string writePictures(const std::filesystem::path& dir, const std::vector<Pr
   script += "unset multiplot\n";
   // distributions: compute per problem and time to reach, as cumulative fractions
   std::string t =
-      "set terminal pngcairo size 1200,460 font 'sans,10'\nset output 'times.png'\nset multiplot layout 1,2\n"
+      "set terminal pngcairo size 1200,460 font 'sans,10' noenhanced\nset output 'times.png'\nset multiplot layout 1,2\n"
       "set key bottom right font 'sans,8'\nset grid\nset ylabel 'fraction of problems'\nset yrange [0:1]\n"
       "set logscale x\nset xlabel 'compute per problem [s] (controller: its steps; planner: planning)'\n"
       "set title 'compute time per problem (all problems)'\nplot ";
