@@ -32,7 +32,7 @@ std::vector<ChainVec> referencePostures(const Chain& chain, std::span<const Chai
 }
 
 SelfPairExclusion exclusion(const Chain& chain, int a, int b, const std::vector<ChainVec>& postures,
-                            ChainData& kin) {
+                            double near, ChainData& kin) {
   const int ba = chain.shapes[static_cast<std::size_t>(a)].body;
   const int bb = chain.shapes[static_cast<std::size_t>(b)].body;
   if (ba == bb) return SelfPairExclusion::same_body;
@@ -44,7 +44,7 @@ SelfPairExclusion exclusion(const Chain& chain, int a, int b, const std::vector<
     const double r = geometry::signedDistance(geometry::posed(la, bodyPose(kin, ba)),
                                               geometry::posed(lb, bodyPose(kin, bb)))
                          .distance;
-    if (r <= 0.0) return SelfPairExclusion::touching_at_reference;
+    if (r <= near) return SelfPairExclusion::touching_at_reference;
   }
   return SelfPairExclusion::none;
 }
@@ -69,13 +69,13 @@ double fieldForce(const RepulsionParams& p, double r, double rdot) {
 }  // namespace
 
 SelfPairExclusion selfPairExclusion(const Chain& chain, int a, int b,
-                                    std::span<const ChainVec> reference) {
+                                    std::span<const ChainVec> reference, double near) {
   ChainData kin = makeChainData(chain);
-  return exclusion(chain, a, b, referencePostures(chain, reference), kin);
+  return exclusion(chain, a, b, referencePostures(chain, reference), near, kin);
 }
 
 ArmRepulsionModel makeArmRepulsionModel(const Chain& chain, std::size_t max_obstacles,
-                                        std::span<const ChainVec> reference) {
+                                        std::span<const ChainVec> reference, double near) {
   ArmRepulsionModel m;
   m.max_obstacles = max_obstacles;
   for (const ChainShape& s : chain.shapes) {
@@ -88,7 +88,7 @@ ArmRepulsionModel makeArmRepulsionModel(const Chain& chain, std::size_t max_obst
   const int n = static_cast<int>(chain.shapes.size());
   for (int a = 0; a < n; ++a)
     for (int b = a + 1; b < n; ++b)
-      if (exclusion(chain, a, b, postures, kin) == SelfPairExclusion::none)
+      if (exclusion(chain, a, b, postures, near, kin) == SelfPairExclusion::none)
         m.self_pairs.push_back({a, b});
   return m;
 }
@@ -222,21 +222,42 @@ void armRepulsionTorque(const Chain& chain, const ArmRepulsionModel& model,
 void armClearance(const ArmRepulsionModel& model, ArmRepulsionData& d,
                   std::span<const geometry::MovingShape> obstacles, double t) {
   poseObstacles(model, d, obstacles, t);
+  // Branch and bound on the bounding spheres: a pair whose bound distance (a lower bound of its
+  // distance) is not below the best exact distance so far cannot be the closest. The pair with
+  // the smallest bound distance is computed first, so that most pairs are skipped.
+  const std::size_t ns = d.posed.size(), no = obstacles.size();
   d.clearance = std::numeric_limits<double>::infinity();
   d.closest_shape = d.closest_obstacle = -1;
-  for (std::size_t i = 0; i < d.posed.size(); ++i)
-    for (std::size_t k = 0; k < obstacles.size(); ++k) {
-      const double r = geometry::signedDistance(d.posed[i], d.obstacles[k]).distance;
-      if (r < d.clearance) {
-        d.clearance = r;
-        d.closest_shape = static_cast<int>(i);
-        d.closest_obstacle = static_cast<int>(k);
+  auto tryPair = [&](std::size_t i, std::size_t k) {
+    const double r = geometry::signedDistance(d.posed[i], d.obstacles[k]).distance;
+    if (r < d.clearance) {
+      d.clearance = r;
+      d.closest_shape = static_cast<int>(i);
+      d.closest_obstacle = static_cast<int>(k);
+    }
+  };
+  double least = std::numeric_limits<double>::infinity();
+  std::size_t li = 0, lk = 0;
+  for (std::size_t i = 0; i < ns; ++i)
+    for (std::size_t k = 0; k < no; ++k) {
+      const double lb = geometry::boundDistance(d.link_bounds[i], d.obstacle_bounds[k]);
+      if (lb < least) {
+        least = lb;
+        li = i;
+        lk = k;
       }
     }
+  if (ns > 0 && no > 0) tryPair(li, lk);
+  for (std::size_t i = 0; i < ns; ++i)
+    for (std::size_t k = 0; k < no; ++k)
+      if ((i != li || k != lk) &&
+          geometry::boundDistance(d.link_bounds[i], d.obstacle_bounds[k]) < d.clearance)
+        tryPair(i, k);
   d.clearance_exact = true;
+
   d.self_clearance = std::numeric_limits<double>::infinity();
   d.closest_self_pair = {};
-  for (const ShapePair& sp : model.self_pairs) {
+  auto trySelf = [&](const ShapePair& sp) {
     const double r = geometry::signedDistance(d.posed[static_cast<std::size_t>(sp.a)],
                                               d.posed[static_cast<std::size_t>(sp.b)])
                          .distance;
@@ -244,7 +265,22 @@ void armClearance(const ArmRepulsionModel& model, ArmRepulsionData& d,
       d.self_clearance = r;
       d.closest_self_pair = sp;
     }
-  }
+  };
+  auto selfBound = [&](const ShapePair& sp) {
+    return geometry::boundDistance(d.link_bounds[static_cast<std::size_t>(sp.a)],
+                                   d.link_bounds[static_cast<std::size_t>(sp.b)]);
+  };
+  std::size_t first = 0;
+  least = std::numeric_limits<double>::infinity();
+  for (std::size_t p = 0; p < model.self_pairs.size(); ++p)
+    if (const double lb = selfBound(model.self_pairs[p]); lb < least) {
+      least = lb;
+      first = p;
+    }
+  if (!model.self_pairs.empty()) trySelf(model.self_pairs[first]);
+  for (std::size_t p = 0; p < model.self_pairs.size(); ++p)
+    if (p != first && selfBound(model.self_pairs[p]) < d.self_clearance)
+      trySelf(model.self_pairs[p]);
   d.self_clearance_exact = true;
 }
 

@@ -2,6 +2,10 @@
 // of the thesis' 3-D arm, with n joints.
 #include <cmath>
 #include <filesystem>
+#include <string>
+#include <string_view>
+
+#include <Eigen/Geometry>
 
 #include <fmt/format.h>
 
@@ -19,7 +23,18 @@ constexpr const char* kAxis[3] = {"x", "y", "z"};
 // The pose columns (docs/poses.md), after the others, when the target has an orientation.
 constexpr const char* kQuat[4] = {"w", "x", "y", "z"};
 
-void appendHeader(fmt::memory_buffer& buf, int n, bool orientation) {
+// A link name as one CSV field: quoted (RFC 4180) when it holds a comma, a quote or a line break.
+std::string csvField(std::string_view s) {
+  if (s.find_first_of(",\"\r\n") == std::string_view::npos) return std::string(s);
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"') out += '"';
+    out += ch;
+  }
+  return out + "\"";
+}
+
+void appendHeader(fmt::memory_buffer& buf, int n, bool orientation, bool closest_link) {
   auto out = std::back_inserter(buf);
   fmt::format_to(out, "t");
   for (const char* a : kAxis) fmt::format_to(out, ",{}", a);
@@ -34,10 +49,12 @@ void appendHeader(fmt::memory_buffer& buf, int n, bool orientation) {
     for (const char* a : kQuat) fmt::format_to(out, ",target_quat_{}", a);
     fmt::format_to(out, ",rot_error");
   }
+  if (closest_link) fmt::format_to(out, ",closest_link");
   fmt::format_to(out, "\n");
 }
 
-void appendRow(fmt::memory_buffer& buf, const ChainStepRecord& r, int n, bool orientation) {
+void appendRow(fmt::memory_buffer& buf, const ChainStepRecord& r, int n, bool orientation,
+               bool closest_link) {
   auto out = std::back_inserter(buf);
   fmt::format_to(out, "{}", r.t);
   for (int i = 0; i < 3; ++i) fmt::format_to(out, ",{}", r.x[i]);
@@ -61,6 +78,7 @@ void appendRow(fmt::memory_buffer& buf, const ChainStepRecord& r, int n, bool or
     for (int i = 0; i < 4; ++i) fmt::format_to(out, ",{}", r.target_quat[i]);
     fmt::format_to(out, ",{}", r.rot_error);
   }
+  if (closest_link) fmt::format_to(out, ",{}", csvField(r.closest_link));
   fmt::format_to(out, "\n");
 }
 
@@ -74,25 +92,73 @@ nlohmann::ordered_json finiteOrNull(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
 }
 
+// An obstacle with the scenario file's keys: a sphere at rest {center, radius} as for the thesis
+// arms; the other shapes {shape, ...}; `velocity` when it moves.
+nlohmann::ordered_json chainObstacleJson(const ChainObstacle& o) {
+  nlohmann::ordered_json j;
+  const geometry::Shape& s = o.shape.shape;
+  if (const auto* v = std::get_if<geometry::Sphere>(&s)) {
+    j["center"] = vecJson<3>(v->center);
+    j["radius"] = v->radius;
+  } else if (const auto* b = std::get_if<geometry::Box>(&s)) {
+    const Eigen::Quaterniond q(b->rotation);
+    const double w = q.w() < 0.0 ? -1.0 : 1.0;
+    j["shape"] = "box";
+    j["center"] = vecJson<3>(b->center);
+    j["size"] = vecJson<3>(b->size);
+    j["orientation"] = {{"quaternion", {w * q.w(), w * q.x(), w * q.y(), w * q.z()}}};
+  } else if (const auto* c = std::get_if<geometry::Capsule>(&s)) {
+    j["shape"] = "capsule";
+    j["from"] = vecJson<3>(c->a);
+    j["to"] = vecJson<3>(c->b);
+    j["radius"] = c->radius;
+  } else if (const auto* y = std::get_if<geometry::Cylinder>(&s)) {
+    j["shape"] = "cylinder";
+    j["center"] = vecJson<3>(y->center);
+    j["axis"] = vecJson<3>(y->axis);
+    j["height"] = y->height;
+    j["radius"] = y->radius;
+  } else if (const auto* h = std::get_if<geometry::HalfSpace>(&s)) {
+    j["shape"] = "plane";
+    j["point"] = vecJson<3>(h->point);
+    j["normal"] = vecJson<3>(h->normal);
+  }
+  if (o.moving()) j["velocity"] = vecJson<3>(o.shape.velocity);
+  return j;
+}
+
+nlohmann::ordered_json chainObstaclesJson(const std::vector<ChainObstacle>& obstacles) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (const ChainObstacle& o : obstacles) a.push_back(chainObstacleJson(o));
+  return a;
+}
+
 }  // namespace
 
 std::string trajectoryCsv(const ChainSimResult& result) {
   fmt::memory_buffer buf;
   const int n = result.records.empty() ? 0 : static_cast<int>(result.records.front().q.size());
   const bool orientation = !result.records.empty() && result.records.front().has_orientation;
-  appendHeader(buf, n, orientation);
-  for (const ChainStepRecord& r : result.records) appendRow(buf, r, n, orientation);
+  const bool closest = !result.records.empty() && result.records.front().has_obstacles &&
+                       !result.records.front().closest_link.empty();
+  appendHeader(buf, n, orientation, closest);
+  for (const ChainStepRecord& r : result.records) appendRow(buf, r, n, orientation, closest);
   return fmt::to_string(buf);
 }
 
 ChainTrajectoryCsvWriter::ChainTrajectoryCsvWriter(const std::filesystem::path& file, int dof,
-                                                   bool orientation)
-    : file_(file), dof_(dof), orientation_(orientation) {
-  appendHeader(file_.buffer(), dof_, orientation_);
+                                                   bool orientation, bool closest_link)
+    : file_(file), dof_(dof), orientation_(orientation), closest_link_(closest_link) {
+  appendHeader(file_.buffer(), dof_, orientation_, closest_link_);
 }
 
+ChainTrajectoryCsvWriter::ChainTrajectoryCsvWriter(const std::filesystem::path& file,
+                                                   const ChainScenario& sc)
+    : ChainTrajectoryCsvWriter(file, sc.dof(), sc.target_orientation.has_value(),
+                               sc.hasShapes() && !sc.obstacles.empty()) {}
+
 void ChainTrajectoryCsvWriter::record(const ChainStepRecord& row) {
-  appendRow(file_.buffer(), row, dof_, orientation_);
+  appendRow(file_.buffer(), row, dof_, orientation_, closest_link_);
   file_.rowDone();
 }
 
@@ -119,7 +185,7 @@ nlohmann::ordered_json summaryJson(const ChainScenario& sc, const RunMetrics& m)
     target["orientation"] = {{"quaternion", {qt.w(), qt.x(), qt.y(), qt.z()}}};
   }
   j["target"] = target;
-  j["obstacles"] = obstaclesJson<3>(sc.obstacles);
+  j["obstacles"] = chainObstaclesJson(sc.obstacles);
   nlohmann::ordered_json limits = nlohmann::ordered_json::array();
   nlohmann::ordered_json tl = nlohmann::ordered_json::array();
   for (int i = 0; i < n; ++i) {
@@ -134,7 +200,12 @@ nlohmann::ordered_json summaryJson(const ChainScenario& sc, const RunMetrics& m)
   ctrl["type"] = "impedance";
   ctrl["stiffness"] = c.stiffness;
   ctrl["damping"] = c.damping;
-  ctrl["repulsion"] = nullptr;
+  auto lawJson = [](const RepulsionParams& p) {
+    return p.enabled ? nlohmann::ordered_json{{"gain", p.gain}, {"range", p.range},
+                                              {"damping", p.damping}}
+                     : nlohmann::ordered_json(nullptr);
+  };
+  ctrl["repulsion"] = lawJson(sc.repulsion.obstacles);
   ctrl["joint_limit_damping"] = c.joint_limit_damping;
   ctrl["nullspace"] = {{"posture", c.posture.size() == n ? chainVecJson(c.posture)
                                                          : nlohmann::ordered_json(nullptr)},
@@ -146,6 +217,7 @@ nlohmann::ordered_json summaryJson(const ChainScenario& sc, const RunMetrics& m)
   else
     ctrl["orientation"] = nullptr;
   ctrl["compensation"] = {{"coriolis", c.coriolis}, {"gravity", c.gravity}};
+  if (sc.hasShapes()) ctrl["self_collision"] = lawJson(sc.repulsion.self);
   j["controller"] = ctrl;
   j["simulation"] = simulationJson(sc.dt, sc.duration, sc.integrator, sc.record_every);
   j["tolerance"] = sc.tolerance;

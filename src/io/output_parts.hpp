@@ -41,14 +41,15 @@ inline const char* motionName(TargetMotion m) {
 }
 
 // summary.json's run metrics, from `reached` to `error`, in the contract's order
-// (docs/outputs.md); `rotation`: an arm that takes pose targets, whose final_rotation_error
-// follows final_error.
+// (docs/outputs.md); `rotation`: an arm from a file (it takes pose targets), whose
+// final_rotation_error follows final_error and min_self_clearance min_clearance.
 inline void putRunMetrics(nlohmann::ordered_json& j, const RunMetrics& m, bool rotation) {
   j["reached"] = m.reached;
   j["time_to_reach"] = optJson(m.time_to_reach);
   j["final_error"] = m.final_error;
   if (rotation) j["final_rotation_error"] = optJson(m.final_rotation_error);
   j["min_clearance"] = optJson(m.min_clearance);
+  if (rotation) j["min_self_clearance"] = optJson(m.min_self_clearance);
   j["max_abs_torque"] = m.max_abs_torque;
   j["torque_limit_exceeded"] = m.torque_limit_exceeded;
   j["max_path_deviation"] = optJson(m.max_path_deviation);

@@ -158,7 +158,7 @@ TrajectoryCsvWriter<N> trajectoryWriter(const Scenario<N>&, const fs::path& file
   return TrajectoryCsvWriter<N>(file);
 }
 ChainTrajectoryCsvWriter trajectoryWriter(const ChainScenario& sc, const fs::path& file) {
-  return ChainTrajectoryCsvWriter(file, sc.dof(), sc.target_orientation.has_value());
+  return ChainTrajectoryCsvWriter(file, sc);
 }
 
 template <class Sc>

@@ -1,16 +1,19 @@
 // A scenario of an arm from a file: `robot: {model: panda | ur5e}` (the bundled robots/<name>.urdf)
 // or `robot: {file: PATH, tool: LINK}`, with `home`, `gravity`, `payload`, `joint_stops`; the
 // start (joints or a tool point solved by numerical IK), the target (with an optional
-// orientation), sphere obstacles, the chain impedance controller's keys, the simulation and the
+// orientation), obstacles of every shape (scenario_scene.cpp), the whole-arm repulsion, the chain impedance controller's keys, the simulation and the
 // success criteria (docs/scenario-format.md, docs/arms-from-files.md).
 #include <filesystem>
 #include <memory>
 
 #include <Eigen/Geometry>
 
+#include "impnav/control/arm_repulsion.hpp"
+#include "impnav/geometry/distance.hpp"
 #include "impnav/model/chain_inverse_kinematics.hpp"
 #include "impnav/model/chain_kinematics.hpp"
 #include "impnav/model/chain_loader.hpp"
+#include "impnav/model/chain_shapes.hpp"
 #include "scenario_parts.hpp"
 
 namespace impnav::scenario_io {
@@ -108,11 +111,44 @@ LoadedArm loadArm(const Reader& r, const Map& robot, const std::string& origin) 
 void parseChainController(const Reader& r, const Map& c, const Chain& chain,
                           const std::string& robot, ChainScenario& s) {
   ChainImpedanceParams& p = s.controller;
-  for (std::string_view key : {"repulsion", "navigation", "saturation", "singularity"})
+  for (std::string_view key : {"navigation", "saturation", "singularity"})
     if (auto v = c.get(key))
       r.fail(*v, fmt::format("not available for arms from files yet (the chain impedance "
                              "controller has stiffness, damping, joint_limit_damping, nullspace, "
-                             "orientation, compensation)"));
+                             "orientation, compensation, repulsion, self_collision)"));
+  // Whole-arm repulsion: the thesis' keys and meanings, on every link's collision shapes.
+  const bool shapes = !chain.shapes.empty();
+  auto noShapes = [&](const Value& v) {
+    r.fail(v, fmt::format("needs the arm's collision geometry (<collision> spheres, boxes, "
+                          "cylinders in its file); {} has none",
+                          robot));
+  };
+  if (auto v = c.get("repulsion")) {
+    const Map m(r, *v, {"gain", "range", "damping"});
+    RepulsionParams& law = s.repulsion.obstacles;
+    law.enabled = true;
+    law.gain = r.number(m.require("gain", "a number >= 0 (Ko)"), Domain::nonnegative);
+    law.range = r.number(m.require("range", "a number > 0 (R, m)"), Domain::positive);
+    law.damping = 0.0;
+    if (auto x = m.get("damping")) law.damping = r.number(*x, Domain::nonnegative);
+    if (!shapes) noShapes(*v);
+  }
+  RepulsionParams& self = s.repulsion.self;
+  if (auto v = c.get("self_collision")) {
+    if (v->node.IsMap()) {
+      const Map m(r, *v, {"gain", "range", "damping"});
+      self.enabled = true;
+      if (auto x = m.get("gain")) self.gain = r.number(*x, Domain::nonnegative);
+      if (auto x = m.get("range")) self.range = r.number(*x, Domain::positive);
+      if (auto x = m.get("damping")) self.damping = r.number(*x, Domain::nonnegative);
+    } else if (v->node.IsScalar() && (v->node.Scalar() == "true" || v->node.Scalar() == "false")) {
+      self.enabled = r.boolean(*v);
+    } else {
+      r.fail(*v, fmt::format("expected true, false or {{gain, range, damping}}, got {}",
+                             describe(v->node)));
+    }
+    if (self.enabled && !shapes) noShapes(*v);
+  }
   if (auto v = c.get("type"))
     if (r.choice(*v, {"impedance", "joint_pd"}) != "impedance")
       r.fail(*v, "an arm from a file has the impedance controller only (type: impedance)");
@@ -149,32 +185,6 @@ void parseChainController(const Reader& r, const Map& c, const Chain& chain,
     if (auto x = m.get("coriolis")) p.coriolis = r.boolean(*x);
     if (auto x = m.get("gravity")) p.gravity = r.boolean(*x);
   }
-}
-
-// `target.orientation`: {quaternion: [w, x, y, z]} or {rpy: [r, p, y]} (fixed axes x-y-z, rad).
-Eigen::Quaterniond parseOrientation(const Reader& r, const Value& v) {
-  const Map m(r, v, {"quaternion", "rpy"});
-  const auto quat = m.get("quaternion");
-  const auto rpy = m.get("rpy");
-  if (quat && rpy) r.fail(*rpy, "give either quaternion or rpy, not both");
-  if (quat) {
-    const Vec<4> w = vector<4>(r, *quat, "an orientation", "numbers [w, x, y, z]");
-    const double norm = w.norm();
-    if (std::abs(norm - 1.0) > kUnitTolerance)
-      r.fail(*quat, fmt::format("not a unit quaternion: its norm is {:g} (must be 1 within {:g})",
-                                norm, kUnitTolerance));
-    return Eigen::Quaterniond(w[0], w[1], w[2], w[3]).normalized();
-  }
-  if (rpy) {
-    const Vec3 a = vector<3>(r, *rpy, "an orientation", "numbers [roll, pitch, yaw] (rad)");
-    if (a.cwiseAbs().maxCoeff() > 100.0)
-      r.fail(*rpy, "angles beyond ±100 rad are not supported");
-    const Mat3 R = (Eigen::AngleAxisd(a[2], Vec3::UnitZ()) * Eigen::AngleAxisd(a[1], Vec3::UnitY()) *
-                    Eigen::AngleAxisd(a[0], Vec3::UnitX()))
-                       .toRotationMatrix();
-    return Eigen::Quaterniond(R).normalized();
-  }
-  r.fail(v, "expected {quaternion: [w, x, y, z]} or {rpy: [roll, pitch, yaw]}");
 }
 
 std::string pointIn(const Vec3& x) { return pointText<3>(x); }
@@ -214,15 +224,68 @@ void parseChainStart(const Reader& r, const Value& v, ChainScenario& s) {
   s.start_x = d.tool_p;
 }
 
-// The start outside every obstacle; every position the target takes reachable and outside them.
+// An obstacle as messages name it: a sphere with its centre and radius (as for the thesis arms),
+// another shape by its kind.
+std::string obstacleText(const ChainObstacle& o) {
+  if (const auto* sp = std::get_if<geometry::Sphere>(&o.shape.shape))
+    return fmt::format("{} (center {}, radius {:g})", o.label, pointIn(sp->center), sp->radius);
+  return fmt::format("{} (a {}{})", o.label, geometry::shapeName(o.kind()),
+                     o.moving() ? ", at t = 0" : "");
+}
+
+// x lies inside or on the obstacle at time t.
+bool insideObstacle(const ChainObstacle& o, const Vec3& x, double t) {
+  if (const auto* sp = std::get_if<geometry::Sphere>(&o.shape.shape); sp && !o.moving())
+    return contains(Obstacle<3>{sp->center, sp->radius}, x);
+  return geometry::signedDistance(geometry::Sphere{x, 0.0}, geometry::shapeAt(o.shape, t)).distance <= 0.0;
+}
+
+// At the start posture no link shape touches an obstacle, and (self-collision on) no self pair
+// touches: either would start inside the repulsion's saturated core.
+void checkStartPosture(const Reader& r, const ChainScenario& s, const Value& start) {
+  if (!s.hasShapes()) return;
+  const Chain& chain = *s.chain;
+  ChainData kin = makeChainData(chain);
+  chainKinematics(chain, kin, s.start_q);
+  std::vector<geometry::LinkShape> link_shapes;
+  for (const ChainShape& c : chain.shapes) link_shapes.push_back(linkShapeOf(c));
+  std::vector<geometry::Shape> posed(link_shapes.size());
+  poseChainShapes(chain, kin, link_shapes, posed);
+  for (const ChainObstacle& o : s.obstacles) {
+    const geometry::Shape ob = geometry::shapeAt(o.shape, 0.0);
+    for (std::size_t i = 0; i < posed.size(); ++i) {
+      const double d = geometry::signedDistance(posed[i], ob).distance;
+      if (d <= 0.0)
+        r.fail(start, fmt::format("at the start posture the arm's link '{}' touches or penetrates "
+                                  "{} (by {:.3g} m)",
+                                  chain.shapes[i].link, obstacleText(o), -d));
+    }
+  }
+  if (!s.repulsion.self.enabled) return;
+  std::vector<ChainVec> reference;
+  if (s.home.size() == s.dof()) reference.push_back(s.home);
+  const ArmRepulsionModel model = makeArmRepulsionModel(chain, 0, reference, selfPairNear(s));
+  for (const ShapePair& p : model.self_pairs) {
+    const auto ia = static_cast<std::size_t>(p.a), ib = static_cast<std::size_t>(p.b);
+    const double d = geometry::signedDistance(posed[ia], posed[ib]).distance;
+    if (d <= 0.0)
+      r.fail(start, fmt::format("at the start posture the arm's links '{}' and '{}' touch or "
+                                "penetrate each other (by {:.3g} m); start elsewhere or set "
+                                "controller.self_collision: false",
+                                chain.shapes[ia].link, chain.shapes[ib].link, -d));
+  }
+}
+
+// The start outside every obstacle (tool point and, with collision geometry, every link; no
+// self-penetration); every position the target takes reachable and outside every obstacle at
+// rest (a moving one passes).
 void checkChainScene(const Reader& r, const ChainScenario& s, const Value& start,
                      const Value& position, const std::optional<Value>& motion) {
-  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
-    const Obstacle<3>& o = s.obstacles[i];
-    if (contains(o, s.start_x))
-      r.fail(start, fmt::format("the start point {} m is inside (or on) obstacles[{}] (center {}, "
-                                "radius {:g})", pointIn(s.start_x), i, pointIn(o.center), o.radius));
-  }
+  for (const ChainObstacle& o : s.obstacles)
+    if (insideObstacle(o, s.start_x, 0.0))
+      r.fail(start, fmt::format("the start point {} m is inside (or on) {}", pointIn(s.start_x),
+                                obstacleText(o)));
+  checkStartPosture(r, s, start);
   const bool moving = s.target.motion != TargetMotion::fixed;
   double horizon = s.duration;
   if (s.target.motion == TargetMotion::circle && s.target.omega != 0.0)
@@ -237,17 +300,43 @@ void checkChainScene(const Reader& r, const ChainScenario& s, const Value& start
     const std::string what =
         moving ? fmt::format("the moving target at t = {:.4g} s,", t) : std::string("the target");
     seed = solveOrFail(r, where, s, x, seed, what);
-    for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
-      const Obstacle<3>& o = s.obstacles[i];
-      if (contains(o, x))
-        r.fail(where, fmt::format("the target{} {} m is inside (or on) obstacles[{}] (center {}, "
-                                  "radius {:g})", moving ? fmt::format(" at t = {:.4g} s", t) : "",
-                                  pointIn(x), i, pointIn(o.center), o.radius));
+    for (const ChainObstacle& o : s.obstacles) {
+      if (o.moving()) continue;
+      if (insideObstacle(o, x, 0.0))
+        r.fail(where, fmt::format("the target{} {} m is inside (or on) {}",
+                                  moving ? fmt::format(" at t = {:.4g} s", t) : "", pointIn(x),
+                                  obstacleText(o)));
     }
   }
 }
 
 }  // namespace
+
+// An orientation (`target.orientation`, an obstacle's `orientation`): {quaternion: [w, x, y, z]} or {rpy: [r, p, y]} (fixed axes x-y-z, rad).
+Eigen::Quaterniond parseOrientation(const Reader& r, const Value& v) {
+  const Map m(r, v, {"quaternion", "rpy"});
+  const auto quat = m.get("quaternion");
+  const auto rpy = m.get("rpy");
+  if (quat && rpy) r.fail(*rpy, "give either quaternion or rpy, not both");
+  if (quat) {
+    const Vec<4> w = vector<4>(r, *quat, "an orientation", "numbers [w, x, y, z]");
+    const double norm = w.norm();
+    if (std::abs(norm - 1.0) > kUnitTolerance)
+      r.fail(*quat, fmt::format("not a unit quaternion: its norm is {:g} (must be 1 within {:g})",
+                                norm, kUnitTolerance));
+    return Eigen::Quaterniond(w[0], w[1], w[2], w[3]).normalized();
+  }
+  if (rpy) {
+    const Vec3 a = vector<3>(r, *rpy, "an orientation", "numbers [roll, pitch, yaw] (rad)");
+    if (a.cwiseAbs().maxCoeff() > 100.0)
+      r.fail(*rpy, "angles beyond ±100 rad are not supported");
+    const Mat3 R = (Eigen::AngleAxisd(a[2], Vec3::UnitZ()) * Eigen::AngleAxisd(a[1], Vec3::UnitY()) *
+                    Eigen::AngleAxisd(a[0], Vec3::UnitX()))
+                       .toRotationMatrix();
+    return Eigen::Quaterniond(R).normalized();
+  }
+  r.fail(v, "expected {quaternion: [w, x, y, z]} or {rpy: [roll, pitch, yaw]}");
+}
 
 ChainScenario buildChainScenario(const Reader& r, const Map& top, const Map& robot,
                                  const std::string& origin) {
@@ -263,12 +352,13 @@ ChainScenario buildChainScenario(const Reader& r, const Map& top, const Map& rob
   if (auto v = robot.get("joint_stops")) s.joint_stops = r.boolean(*v);
   if (auto v = robot.get("home")) s.home = posture(r, *v, chain, s.robot);
 
-  if (auto v = top.get("obstacles")) s.obstacles = parseObstacles<3>(r, *v, s.robot);
+  if (auto v = top.get("obstacles")) s.obstacles = parseShapeObstacles(r, *v, s.robot);
+  s.repulsion.self.enabled = s.hasShapes();  // self-collision: on by default with collision shapes
   std::optional<Value> gains;  // controller.orientation
   if (auto v = top.get("controller")) {
     const Map c(r, *v, {"type", "stiffness", "damping", "repulsion", "joint_limit_damping",
                         "saturation", "navigation", "compensation", "singularity", "nullspace",
-                        "orientation"});
+                        "orientation", "self_collision"});
     parseChainController(r, c, chain, s.robot, s);
     gains = c.get("orientation");
   }

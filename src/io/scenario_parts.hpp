@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
@@ -19,6 +20,7 @@
 #include "impnav/io/parse.hpp"
 #include "impnav/io/yaml_reader.hpp"
 #include "impnav/model/model.hpp"
+#include "impnav/sim/chain_scenario.hpp"
 #include "impnav/sim/scenario.hpp"
 
 namespace impnav::scenario_io {
@@ -83,9 +85,19 @@ std::pair<Value, std::optional<Value>> parseTarget(const Reader& r, const Value&
                                                    const std::string& robot, Target<N>& t,
                                                    std::optional<Value>* orientation = nullptr);
 
-// `obstacles`: a list of {center, radius}.
+// `obstacles` of a thesis arm: a list of spheres {center, radius} (`shape: sphere` allowed); the
+// other shapes and `velocity` are refused naming the key (they are for arms from files).
 template <int N>
 std::vector<Obstacle<N>> parseObstacles(const Reader& r, const Value& v, const std::string& robot);
+
+// `obstacles` of an arm from a file: spheres ({center, radius}, or shape: sphere), boxes,
+// capsules, cylinders and planes, each optionally with a constant `velocity`
+// (docs/scenario-format.md). Degenerate shapes fail naming the key.
+std::vector<ChainObstacle> parseShapeObstacles(const Reader& r, const Value& v,
+                                               const std::string& robot);
+
+// An orientation {quaternion: [w, x, y, z]} or {rpy: [r, p, y]} (fixed axes x-y-z, rad).
+Eigen::Quaterniond parseOrientation(const Reader& r, const Value& v);
 
 // The start and every position the target takes must be reachable, within the joint limits and
 // outside every obstacle.

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "impnav/control/flags.hpp"
+#include "impnav/geometry/distance.hpp"
 #include "impnav/model/chain_forward_dynamics.hpp"
 #include "loop_checks.hpp"
 
@@ -70,6 +71,16 @@ ChainLoop makeChainLoop(const ChainScenario& sc) {
                       &l.qt, &l.vt})
     *v = ChainVec::Zero(n);
   l.q = sc.start_q;
+  l.whole_arm = sc.hasShapes();
+  l.obstacles = movingShapes(sc.obstacles);
+  if (l.whole_arm) {
+    std::vector<ChainVec> reference;
+    if (sc.home.size() == n) reference.push_back(sc.home);
+    l.arm = makeArmRepulsionModel(chain, l.obstacles.size(), reference, selfPairNear(sc));
+    l.arm_data = makeArmRepulsionData(chain, l.arm);
+    l.repel = (sc.repulsion.obstacles.enabled && !l.obstacles.empty()) ||
+              (sc.repulsion.self.enabled && !l.arm.self_pairs.empty());
+  }
   if (sc.target_orientation)
     l.target.orientation = ChainOrientationTarget{sc.target_orientation->normalized().toRotationMatrix(),
                                                   Vec3::Zero(), Vec3::Zero()};
@@ -85,8 +96,18 @@ void chainControl(const ChainScenario& sc, ChainLoop& l, double t, ChainStepReco
   chainImpedanceTorque(chain, sc.controller, l.control, l.q, l.qd, l.target);
   const ChainImpedanceData& c = l.control;
 
+  // The whole arm: repulsion (its torque added before the actuators' clip) and the clearances.
+  if (l.whole_arm) {
+    if (l.repel)
+      armRepulsionTorque(chain, l.arm, sc.repulsion, l.arm_data, c.model, l.qd, l.obstacles, t);
+    else
+      poseArm(chain, l.arm, l.arm_data, c.model);
+    armClearance(l.arm, l.arm_data, l.obstacles, t);
+  }
+
   std::uint32_t flags = 0;
   l.commanded = c.tau_task + c.tau_null + c.tau_limits;  // before the controller's clip
+  if (l.repel) l.commanded += l.arm_data.tau;
   if (!l.commanded.allFinite() || !c.tau.allFinite()) {
     flags |= kFlagClamped;
     l.commanded.setZero();
@@ -94,7 +115,8 @@ void chainControl(const ChainScenario& sc, ChainLoop& l, double t, ChainStepReco
   } else {
     for (int i = 0; i < n; ++i) {
       const double lim = chain.joints[i].effort_limit;
-      l.tau[i] = std::clamp(c.tau[i], -lim, lim);  // the actuators can never do more
+      // the actuators can never do more
+      l.tau[i] = std::clamp(l.repel ? l.commanded[i] : c.tau[i], -lim, lim);
       if (std::abs(l.commanded[i]) > lim * (1.0 + 1e-12)) flags |= kFlagSaturated;
     }
   }
@@ -110,15 +132,36 @@ void chainControl(const ChainScenario& sc, ChainLoop& l, double t, ChainStepReco
   out.has_obstacles = !sc.obstacles.empty();
   out.clearance = 0.0;
   out.sensed.setZero();
-  if (out.has_obstacles) {
+  out.closest_link = {};
+  out.has_self = l.whole_arm && !l.arm.self_pairs.empty();
+  out.self_clearance = out.has_self ? l.arm_data.self_clearance : 0.0;
+  if (out.has_obstacles && l.whole_arm) {
+    const ArmRepulsionData& a = l.arm_data;
+    const auto i = static_cast<std::size_t>(a.closest_shape);
+    const auto k = static_cast<std::size_t>(a.closest_obstacle);
+    out.clearance = a.clearance;
+    out.sensed = geometry::signedDistance(a.posed[i], a.obstacles[k]).point_b;
+    out.closest_link = chain.shapes[i].link;
+    if (a.clearance < 0.0) flags |= kFlagInsideObstacle;
+  } else if (out.has_obstacles) {
     double best = std::numeric_limits<double>::infinity();
-    for (const Obstacle<3>& o : sc.obstacles) {
-      const double d = signedDistance(o, c.x);
-      if (d < best) {
-        best = d;
-        const Vec3 r = c.x - o.center;
-        const double rn = r.norm();
-        out.sensed = o.center + (rn > 0.0 ? Vec3(r / rn) : Vec3::UnitZ()) * o.radius;
+    for (const ChainObstacle& ob : sc.obstacles) {
+      const auto* sp = std::get_if<geometry::Sphere>(&ob.shape.shape);
+      if (sp && !ob.moving()) {  // as for the thesis arms
+        const double d = (c.x - sp->center).norm() - sp->radius;
+        if (d < best) {
+          best = d;
+          const Vec3 r = c.x - sp->center;
+          const double rn = r.norm();
+          out.sensed = sp->center + (rn > 0.0 ? Vec3(r / rn) : Vec3::UnitZ()) * sp->radius;
+        }
+      } else {
+        const geometry::DistanceResult d = geometry::signedDistance(
+            geometry::Sphere{c.x, 0.0}, geometry::shapeAt(ob.shape, t));
+        if (d.distance < best) {
+          best = d.distance;
+          out.sensed = d.point_b;
+        }
       }
     }
     out.clearance = best;
@@ -241,6 +284,9 @@ RunMetrics simulate(const ChainScenario& sc, ChainTrajectorySink& sink, const Si
     if (rec.has_orientation) m.final_rotation_error = rec.rot_error;
     if (rec.has_obstacles)
       m.min_clearance = m.min_clearance ? std::min(*m.min_clearance, rec.clearance) : rec.clearance;
+    if (rec.has_self)
+      m.min_self_clearance = m.min_self_clearance ? std::min(*m.min_self_clearance, rec.self_clearance)
+                                                  : rec.self_clearance;
 
     if (k % every == 0 || k == n_steps || clamped) sink.record(rec);
     if (k == n_steps || clamped) break;

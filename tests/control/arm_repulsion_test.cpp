@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -322,6 +323,55 @@ TEST(ArmRepulsion, SelfCollisionPushesTwoLinksApart) {
     }
   }
   EXPECT_EQ(tested, 5) << "found too few postures with one self pair in range";
+}
+
+// armClearance prunes pairs by their bounding spheres: at random postures among obstacles of
+// every kind (near and far, some penetrating), its answer is the minimum over every pair computed
+// one by one, obstacles and self pairs.
+TEST(ArmRepulsion, ClearanceIsTheMinimumOverEveryPair) {
+  const Chain arm = loadBundledArm("panda");
+  const ArmRepulsionModel model = makeArmRepulsionModel(arm, 6);
+  ArmRepulsionData d = makeArmRepulsionData(arm, model);
+  ChainData kin = makeChainData(arm);
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 40; ++trial) {
+    ChainVec q(7);
+    for (int i = 0; i < 7; ++i) {
+      const ChainJoint& j = arm.joints[i];
+      q[i] = 0.5 * (j.q_min + j.q_max) + 0.5 * u(rng) * (j.q_max - j.q_min);
+    }
+    kinematicsAt(arm, kin, q);
+    std::vector<MovingShape> obs;
+    for (int k = 0; k < 6; ++k) {
+      const Vec3 c(0.5 * u(rng), 0.5 * u(rng), 0.5 + 0.4 * u(rng));
+      switch (k % 5) {
+        case 0: obs.push_back({geometry::Sphere{c, 0.05}, Vec3(0.1, 0, 0)}); break;
+        case 1: obs.push_back({geometry::Box{c, Vec3(0.1, 0.2, 0.05), Mat3::Identity()}, Vec3::Zero()}); break;
+        case 2: obs.push_back({geometry::Capsule{c, c + Vec3(0, 0.2, 0), 0.03}, Vec3::Zero()}); break;
+        case 3: obs.push_back({geometry::Cylinder{c, Vec3::UnitZ(), 0.2, 0.04}, Vec3::Zero()}); break;
+        default: obs.push_back({geometry::HalfSpace{Vec3(0, 0, -0.3 + 0.2 * u(rng)), Vec3::UnitZ()}, Vec3::Zero()});
+      }
+    }
+    poseArm(arm, model, d, kin);
+    armClearance(model, d, obs, 0.2);
+    double best = std::numeric_limits<double>::infinity(), self = best;
+    int shape = -1;
+    for (std::size_t i = 0; i < d.posed.size(); ++i)
+      for (const MovingShape& o : obs) {
+        const double r = geometry::signedDistance(d.posed[i], geometry::shapeAt(o, 0.2)).distance;
+        if (r < best) {
+          best = r;
+          shape = static_cast<int>(i);
+        }
+      }
+    for (const ShapePair& sp : model.self_pairs)
+      self = std::min(self, geometry::signedDistance(d.posed[static_cast<std::size_t>(sp.a)],
+                                                     d.posed[static_cast<std::size_t>(sp.b)]).distance);
+    EXPECT_EQ(d.clearance, best) << trial;
+    EXPECT_EQ(d.closest_shape, shape) << trial;
+    EXPECT_EQ(d.self_clearance, self) << trial;
+  }
 }
 
 TEST(ArmRepulsion, AllocatesNothing) {

@@ -218,8 +218,8 @@ TEST(ScenarioChain, BadOrientation) {
 
 TEST(ScenarioChain, BadController) {
   const std::string p = std::string(kPanda) + kTarget;
-  expectError(p + "controller: {repulsion: {gain: 1, range: 0.1}}\n", "controller.repulsion",
-              "not available for arms from files yet");
+  expectError(p + "controller: {repulsion: {range: 0.1}}\n", "controller.repulsion.gain",
+              "missing");
   expectError(p + "controller: {navigation: {gain: 1}}\n", "controller.navigation", "not available");
   expectError(p + "controller: {saturation: rescale}\n", "controller.saturation", "not available");
   expectError(p + "controller: {type: joint_pd}\n", "controller.type", "impedance controller only");

@@ -14,6 +14,7 @@
 #include "impnav/io/scenario.hpp"
 #include "impnav/model/chain_kinematics.hpp"
 #include "impnav/model/chain_loader.hpp"
+#include "impnav/model/chain_shapes.hpp"
 #include "impnav/sim/chain_simulate.hpp"
 #include "support/alloc_counter.hpp"
 #include "support/elbow3_urdf.hpp"
@@ -163,7 +164,8 @@ TEST(ChainSimulate, AStepAllocatesNothing) {
   for (Integrator in : {Integrator::euler, Integrator::semi_implicit, Integrator::rk4}) {
     ChainScenario s = pandaScene();
     s.integrator = in;
-    s.obstacles = {{Vec3(0.4, 0.1, 0.4), 0.03}, {Vec3(0.2, -0.2, 0.5), 0.05}};
+    s.obstacles = {chainObstacle(geometry::Sphere{Vec3(0.4, 0.1, 0.4), 0.03}, 0),
+                   chainObstacle(geometry::Sphere{Vec3(0.2, -0.2, 0.5), 0.05}, 1)};
     s.target.motion = TargetMotion::circle;
     s.target.radius = 0.05;
     s.target.omega = 0.5;
@@ -179,6 +181,45 @@ TEST(ChainSimulate, AStepAllocatesNothing) {
     EXPECT_EQ(n, 0u) << toString(in);
     EXPECT_TRUE(loop.q.allFinite());
     EXPECT_TRUE(rec.has_obstacles);
+  }
+}
+
+// The whole-arm step: a Panda among 10 boxes (static and moving) within the range of its links,
+// with repulsion and self-collision on: the step still allocates nothing, and the repulsion acts.
+TEST(ChainSimulate, AWholeArmStepAmongTenBoxesAllocatesNothing) {
+  for (Integrator in : {Integrator::semi_implicit, Integrator::rk4}) {
+    ChainScenario s = pandaScene();
+    s.integrator = in;
+    ChainData kin = makeChainData(*s.chain);
+    chainKinematics(*s.chain, kin, s.start_q);
+    // Ten thin boxes, each 3 cm beside a link shape's centre (over the links of the arm).
+    for (int k = 0; k < 10; ++k) {
+      const ChainShape& sh = s.chain->shapes[static_cast<std::size_t>(1 + k % 11)];
+      const Vec3 c = bodyPose(kin, sh.body).apply(sh.origin);
+      const Vec3 dir = Vec3(std::cos(0.7 * k), std::sin(0.7 * k), 0.3).normalized();
+      geometry::Box b{c + dir * (sh.radius + 0.03 + 0.01), Vec3(0.02, 0.08, 0.08),
+                      Mat3::Identity()};
+      const Vec3 v = k % 3 == 0 ? Vec3(0.0, 0.05, 0.0) : Vec3::Zero();
+      s.obstacles.push_back(chainObstacle(b, k, v));
+    }
+    s.repulsion.obstacles = {true, 3000.0, 0.05, 10.0};
+    s.repulsion.self.enabled = true;
+    ChainLoop loop = makeChainLoop(s);
+    ChainStepRecord rec;
+    rec.q = rec.qd = rec.tau = ChainVec::Zero(7);
+    std::size_t contacts = 0;
+    const std::size_t n = testsupport::countAllocations([&] {
+      for (int k = 0; k < 50; ++k) {
+        chainControl(s, loop, k * s.dt, rec);
+        contacts = std::max(contacts, loop.arm_data.contact_count);
+        chainAdvance(s, loop);
+      }
+    });
+    EXPECT_EQ(n, 0u) << toString(in);
+    EXPECT_TRUE(loop.q.allFinite());
+    EXPECT_TRUE(rec.has_obstacles);
+    EXPECT_FALSE(rec.closest_link.empty());
+    EXPECT_GE(contacts, 5u);  // the boxes are within the range: the repulsion acted
   }
 }
 

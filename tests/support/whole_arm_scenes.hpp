@@ -35,6 +35,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -45,6 +46,7 @@
 #include "impnav/model/chain_forward_dynamics.hpp"
 #include "impnav/model/chain_kinematics.hpp"
 #include "impnav/model/chain_shapes.hpp"
+#include "impnav/sim/chain_simulate.hpp"
 #include "support/fcl_arm_checker.hpp"
 
 namespace impnav::testsupport {
@@ -323,6 +325,85 @@ inline ArmScene makeArmScene(const Chain& arm, ArmSceneFamily family, std::uint6
   }
   sc.valid = false;
   return sc;
+}
+
+// The scene as a scenario (sim/chain_scenario.hpp), the way a scenario file gives it: the same
+// controller, repulsion (`repel` false: no obstacle repulsion, self-collision still on), time
+// step and duration as runArmLoop, semi-implicit Euler, robot.home = the ready pose (the
+// reference of the self pairs), recorded every kCheckEvery steps.
+inline ChainScenario armSceneScenario(const std::shared_ptr<const Chain>& arm, const ArmScene& scene,
+                                      bool repel) {
+  ChainScenario s;
+  s.name = std::string(toString(scene.family)) + "_" + std::to_string(scene.seed);
+  s.robot = "panda";
+  s.chain = arm;
+  s.home = pandaReadyPose();
+  s.start_q = scene.q0;
+  ChainData kin = makeChainData(*arm);
+  chainKinematics(*arm, kin, scene.q0);
+  s.start_x = kin.tool_p;
+  s.target.position = scene.target;
+  for (std::size_t k = 0; k < scene.obstacles.size(); ++k)
+    s.obstacles.push_back(chainObstacle(scene.obstacles[k].shape, static_cast<int>(k),
+                                        scene.obstacles[k].velocity));
+  s.repulsion = sceneRepulsion();
+  s.repulsion.obstacles.enabled = repel;
+  s.dt = kLoopDt;
+  s.duration = kSceneDuration;
+  s.integrator = Integrator::semi_implicit;
+  s.record_every = kCheckEvery;
+  s.joint_stops = false;  // as runArmLoop
+  s.tolerance = 0.005;
+  return s;
+}
+
+struct ArmScenarioOutcome {
+  ArmLoopOutcome loop;              // FCL's clearances over the recorded rows, reached, error
+  double recorded_min_clearance = 0.0;      // the run's own summary (min_clearance) [m]
+  double recorded_min_self_clearance = 0.0; // (min_self_clearance) [m]
+  double max_clearance_gap = 0.0;   // max |recorded clearance − FCL's| over the rows [m]
+  std::string recorded_closest_link;        // at the smallest recorded clearance
+  int status = 0;
+};
+
+// Runs the scenario through simulate() and judges its recorded joint trajectory with FCL.
+inline ArmScenarioOutcome runArmScenario(const ChainScenario& sc) {
+  const Chain& arm = *sc.chain;
+  const ChainSimResult r = simulate(sc);
+  const std::vector<geometry::MovingShape> obstacles = movingShapes(sc.obstacles);
+  const ArmRepulsionModel model = makeArmRepulsionModel(arm, obstacles.size(), std::span<const ChainVec>(&sc.home, 1),
+                            selfPairNear(sc));
+  FclArmChecker checker(arm, obstacles);
+  std::vector<std::pair<int, int>> pairs;
+  for (const ShapePair& p : model.self_pairs) pairs.emplace_back(p.a, p.b);
+  checker.setSelfPairs(pairs);
+  ArmScenarioOutcome out;
+  out.status = r.metrics.status;
+  out.loop.min_clearance = out.loop.min_self_clearance = std::numeric_limits<double>::infinity();
+  double best = std::numeric_limits<double>::infinity();
+  for (const ChainStepRecord& row : r.records) {
+    if (!row.q.allFinite()) out.loop.finite = false;
+    const ArmStepClearance cl = checker.check(row.q, row.t);
+    if (cl.obstacles < out.loop.min_clearance) {
+      out.loop.min_clearance = cl.obstacles;
+      if (cl.shape >= 0) out.loop.closest_link = arm.shapes[static_cast<std::size_t>(cl.shape)].link;
+    }
+    out.loop.min_self_clearance = std::min(out.loop.min_self_clearance, cl.self);
+    if (row.has_obstacles) {
+      out.max_clearance_gap = std::max(out.max_clearance_gap, std::abs(row.clearance - cl.obstacles));
+      if (row.clearance < best) {
+        best = row.clearance;
+        out.recorded_closest_link = std::string(row.closest_link);
+      }
+    }
+  }
+  out.recorded_min_clearance = r.metrics.min_clearance.value_or(0.0);
+  out.recorded_min_self_clearance = r.metrics.min_self_clearance.value_or(0.0);
+  out.loop.final_error = r.metrics.final_error;
+  const ChainStepRecord& last = r.records.back();
+  out.loop.reached = out.loop.final_error < sc.tolerance && last.qd.norm() < 0.05;
+  out.loop.finite = out.loop.finite && out.status == 0;
+  return out;
 }
 
 }  // namespace impnav::testsupport

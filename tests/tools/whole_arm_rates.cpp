@@ -2,13 +2,16 @@
 // per family, how many scenes the generator made, how often the impedance controller alone
 // collides (always, by construction), how often the whole-arm repulsion keeps every link clear
 // (FCL on the recorded trajectory, self pairs included) and how often it reaches the target;
-// every failure listed with its seed. docs/whole-arm.md has the numbers.
+// every failure listed with its seed. docs/whole-arm.md has the numbers. The whole-arm runs go
+// through the scenario path (armSceneScenario: a ChainScenario run by simulate(), as a scenario
+// file would), their recorded joint trajectories judged by FCL.
 //
 //   cmake --build --preset ci --target impnav_whole_arm_rates
 //   build/ci/tests/impnav_whole_arm_rates [SEEDS=50] [FIRST_SEED=0]
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,7 +24,8 @@ using namespace impnav::testsupport;
 int main(int argc, char** argv) {
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 50;
   const int first = argc > 2 ? std::atoi(argv[2]) : 0;
-  const Chain arm = loadBundledArm("panda");
+  const auto shared = std::make_shared<const Chain>(loadBundledArm("panda"));
+  const Chain& arm = *shared;
   std::printf("| family | scenes | impedance alone collides | whole arm: clear | reached (5 mm) | "
               "final error median / max [m] | min clearance [m] |\n|---|---|---|---|---|---|---|\n");
   std::vector<std::string> failures;
@@ -39,7 +43,7 @@ int main(int argc, char** argv) {
       }
       ++made;
       collided += sc.baseline_clearance < 0.0;
-      const ArmLoopOutcome o = runArmLoop(arm, sc, true, sceneRepulsion());
+      const ArmLoopOutcome o = runArmScenario(armSceneScenario(shared, sc, true)).loop;
       const bool ok = o.finite && o.min_clearance > 0.0 && o.min_self_clearance > 0.0;
       clear += ok;
       reached += o.reached;

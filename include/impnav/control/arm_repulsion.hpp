@@ -71,13 +71,16 @@ struct ArmRepulsionModel {
 };
 
 // `reference` postures (n each; the zero posture is always one): the self pairs that touch
-// (distance <= 0) at any of them are excluded.
+// (distance <= near, default 0) at any of them are excluded. The scenario path passes the self
+// range R as `near`: a pair already within R at a reference posture (the UR5e's base and upper
+// arm are ~1 cm apart whatever the joints) would push at rest and fight the task.
 ArmRepulsionModel makeArmRepulsionModel(const Chain& chain, std::size_t max_obstacles,
-                                        std::span<const ChainVec> reference = {});
+                                        std::span<const ChainVec> reference = {},
+                                        double near = 0.0);
 
 // Why the pair (a, b) is excluded (or none), at the reference postures.
 SelfPairExclusion selfPairExclusion(const Chain& chain, int a, int b,
-                                    std::span<const ChainVec> reference = {});
+                                    std::span<const ChainVec> reference = {}, double near = 0.0);
 
 // One pair within range in the last step.
 struct ArmContact {

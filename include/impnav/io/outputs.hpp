@@ -68,9 +68,10 @@ class TrajectoryCsvWriter final : public TrajectorySink<N> {
 
 // The same files for an arm from a file (src/io/chain_outputs.cpp): the columns of a 3-D arm
 // with n joints (t, x, y, z, target_x..z, q1..qn, qd1..qdn, tau1..taun, clearance, mode,
-// sensed_x..z, flags, and with an orientation target quat_w..z, target_quat_w..z, rot_error);
-// summary.json with `dof` = n, `robot_file`, `tool` and `final_rotation_error` (null without an
-// orientation target).
+// sensed_x..z, flags, and with an orientation target quat_w..z, target_quat_w..z, rot_error;
+// with obstacles and collision shapes closest_link: `clearance` is then the whole arm's);
+// summary.json with `dof` = n, `robot_file`, `tool`, `final_rotation_error` (null without an
+// orientation target), `min_self_clearance` (null without collision shapes).
 std::string trajectoryCsv(const ChainSimResult& result);
 nlohmann::ordered_json summaryJson(const ChainScenario& scenario, const RunMetrics& metrics);
 nlohmann::ordered_json summaryJson(const ChainScenario& scenario, const ChainSimResult& result);
@@ -78,7 +79,11 @@ nlohmann::ordered_json summaryJson(const ChainScenario& scenario, const ChainSim
 class ChainTrajectoryCsvWriter final : public ChainTrajectorySink {
  public:
   // `orientation`: the target has one (the pose columns are written).
-  ChainTrajectoryCsvWriter(const std::filesystem::path& file, int dof, bool orientation = false);
+  // `closest_link`: the arm has collision shapes and the scene obstacles (docs/outputs.md).
+  ChainTrajectoryCsvWriter(const std::filesystem::path& file, int dof, bool orientation = false,
+                           bool closest_link = false);
+  // The columns the scenario's run writes.
+  ChainTrajectoryCsvWriter(const std::filesystem::path& file, const ChainScenario& scenario);
   void record(const ChainStepRecord& row) override;
   void close() { file_.close(); }
   long rows() const { return file_.rows(); }
@@ -88,6 +93,7 @@ class ChainTrajectoryCsvWriter final : public ChainTrajectorySink {
   BufferedCsvFile file_;
   int dof_;
   bool orientation_;
+  bool closest_link_;
 };
 
 // About how many bytes trajectory.csv of `rows` rows takes (an upper estimate) [bytes];

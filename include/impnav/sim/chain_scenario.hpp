@@ -12,10 +12,11 @@
 
 #include <Eigen/Geometry>
 
+#include "impnav/control/arm_repulsion.hpp"
 #include "impnav/control/chain_impedance.hpp"
 #include "impnav/control/target.hpp"
 #include "impnav/core/types.hpp"
-#include "impnav/geometry/sphere.hpp"
+#include "impnav/geometry/shapes.hpp"
 #include "impnav/model/chain.hpp"
 #include "impnav/sim/integrators.hpp"
 
@@ -29,6 +30,24 @@ struct ChainOrientationGains {
   double stiffness = 4.0;    // [1/s^2]
   double damping = 4.0;      // [1/s]
 };
+
+// One obstacle of `obstacles`: a sphere, box, capsule, cylinder or plane (half-space), in the
+// base frame at t = 0, moving at a constant velocity (docs/scenario-format.md). Its place in the
+// file's list is `index`; `label` ("obstacles[2]") is how messages and outputs name it.
+struct ChainObstacle {
+  geometry::MovingShape shape;   // the shape at t = 0 [m] and its velocity [m/s]
+  int index = 0;                 // position in the file's `obstacles` list
+  std::string label;             // "obstacles[<index>]"
+  geometry::ShapeKind kind() const { return geometry::kindOf(shape.shape); }
+  bool moving() const { return shape.velocity != Vec3::Zero(); }
+};
+
+// A chain obstacle from a shape (label from the index).
+ChainObstacle chainObstacle(const geometry::Shape& shape, int index,
+                            const Vec3& velocity = Vec3::Zero());
+
+// The obstacles' moving shapes, in order (the span armRepulsionTorque takes).
+std::vector<geometry::MovingShape> movingShapes(const std::vector<ChainObstacle>& obstacles);
 
 struct ChainScenario {
   std::string name;          // `name`, default: the file's stem
@@ -49,13 +68,25 @@ struct ChainScenario {
   // `target.orientation` as a unit quaternion (w, x, y, z), base frame; absent: position only.
   // With it the controller holds the full pose (6-D, control/chain_pose_impedance.hpp).
   std::optional<Eigen::Quaterniond> target_orientation;
-  std::vector<Obstacle<3>> obstacles;  // `obstacles` (spheres)
+  std::vector<ChainObstacle> obstacles;  // `obstacles` (any shape, static or moving)
 
   // `controller`: stiffness, damping, joint_limit_damping, nullspace {posture, stiffness,
   // damping}, orientation {stiffness, damping} (in controller.orientation), compensation
   // {gravity, coriolis}.
   ChainImpedanceParams controller;
   ChainOrientationGains orientation_gains;  // `controller.orientation`
+  // Whole-arm repulsion (control/arm_repulsion.hpp, docs/whole-arm.md):
+  //   repulsion.obstacles = `controller.repulsion {gain, range, damping}` (Ko, R, Bo as for the
+  //   thesis arms, acting on every link's collision shapes; enabled when the key is given);
+  //   repulsion.self = `controller.self_collision` (true | false | {gain, range, damping}; on by
+  //   default for an arm with collision geometry, with the defaults below).
+  ArmRepulsionParams repulsion = defaultArmRepulsion();
+
+  static ArmRepulsionParams defaultArmRepulsion() {
+    ArmRepulsionParams p;
+    p.self = {false, 3000.0, 0.03, 10.0};  // Ko [1/(m s^2)], R [m], Bo [1/s]
+    return p;
+  }
 
   double dt = 0.004;                // `simulation.dt` [s] (the defaults are the thesis arms')
   double duration = 15.0;           // `simulation.duration` [s]
@@ -66,6 +97,14 @@ struct ChainScenario {
   double rotation_tolerance = 0.01; // `success.rotation_tolerance` [rad] (with an orientation)
 
   int dof() const { return chain ? chain->dof : 0; }
+  // The arm has collision shapes (Chain::shapes): clearance is the whole arm's.
+  bool hasShapes() const { return chain && !chain->shapes.empty(); }
 };
+
+// The distance below which a self pair at a reference posture (zero, robot.home) is left out
+// (makeArmRepulsionModel's `near`): twice the self range R when self-collision is on — such a
+// pair is kinematically always near (the UR5e's base and upper arm, ~1 cm apart whatever the
+// joints; its wrist 1 and wrist 3, 2–4 cm) and would push at rest, fighting the task — else 0.
+double selfPairNear(const ChainScenario& s);
 
 }  // namespace impnav

@@ -1,5 +1,6 @@
 // The closed loop of an arm from a file (sim/chain_scenario.hpp): sense → chain impedance
-// (control/chain_impedance.hpp) → actuators (clipped to the joints' effort limits) → chain forward
+// (control/chain_impedance.hpp) + whole-arm repulsion (control/arm_repulsion.hpp: every link
+// shape against every obstacle at the step's time, and the self pairs) → actuators (clipped to the joints' effort limits) → chain forward
 // dynamics (the true model, model/chain_forward_dynamics.hpp) → integrate → joint stops → check.
 //
 // The same loop as the thesis arms' (sim/simulate.hpp): the same integrators, the same joint
@@ -15,8 +16,10 @@
 
 #include <cstdint>
 #include <functional>
+#include <string_view>
 #include <vector>
 
+#include "impnav/control/arm_repulsion.hpp"
 #include "impnav/control/chain_impedance.hpp"
 #include "impnav/control/navigation.hpp"
 #include "impnav/core/rotation.hpp"
@@ -31,8 +34,16 @@ struct ChainStepRecord {
   Vec3 target = Vec3::Zero();           // target point [m]
   ChainVec q, qd, tau;                  // joints [rad], rates [rad/s], applied τ [N m] (n each)
   bool has_obstacles = false;
-  double clearance = 0.0;               // tool point to the nearest sphere surface [m]
-  Vec3 sensed = Vec3::Zero();           // that closest surface point [m] (when has_obstacles)
+  // With collision shapes (Chain::shapes): the smallest distance between any link shape and any
+  // obstacle (negative: penetration depth), and the obstacle's point of that closest pair;
+  // without: the tool point's distance to the nearest obstacle and its closest surface point.
+  double clearance = 0.0;               // [m] (when has_obstacles)
+  Vec3 sensed = Vec3::Zero();           // [m] (when has_obstacles)
+  // The link (its name in the file) of the closest pair; points into the scenario's chain
+  // (empty without collision shapes).
+  std::string_view closest_link;
+  bool has_self = false;                // the arm has self pairs (collision shapes)
+  double self_clearance = 0.0;          // the smallest distance of any two self pairs [m]
   ControlMode mode = ControlMode::impedance;
   std::uint32_t flags = 0;              // StepFlag bits
   // With an orientation in the target (6-D pose impedance, docs/poses.md):
@@ -62,6 +73,12 @@ struct ChainLoop {
   ChainVec commanded, tau;      // the controller's torque before / after the actuators' clip [N m]
   ChainVec qdd;                 // plant acceleration at the start of the step [rad/s^2]
   ChainVec q0, v0, a2, a3, a4, qt, vt;  // rk4 stages
+  // Whole-arm repulsion and clearance (arms with collision shapes, docs/whole-arm.md):
+  bool whole_arm = false;                       // the chain has collision shapes
+  bool repel = false;                           // a repulsion law acts (obstacles or self)
+  std::vector<geometry::MovingShape> obstacles; // the scenario's obstacles, in order
+  ArmRepulsionModel arm;                        // shapes, bounds, self pairs
+  ArmRepulsionData arm_data;                    // the step's poses, contacts, torque
 };
 
 ChainLoop makeChainLoop(const ChainScenario& scenario);

@@ -48,6 +48,7 @@ struct RunMetrics {
   double final_error = 0.0;              // [m]
   std::optional<double> final_rotation_error;  // [rad], arms from files with an orientation target
   std::optional<double> min_clearance;   // [m]
+  std::optional<double> min_self_clearance;  // arms from files with collision shapes [m]
   std::vector<double> max_abs_torque;    // applied, per joint [N m]
   std::vector<double> max_commanded_torque;  // before clipping, per joint [N m]
   bool torque_limit_exceeded = false;
