@@ -218,10 +218,10 @@ std::vector<ChainObstacle> parseShapeObstacles(const Reader& r, const Value& v,
       geometry::Box g;
       g.center = scenePoint(r, o.require("center", "a list of 3 numbers (m)"), robot);
       const Value size = o.require("size", "3 full edge lengths > 0 (m)");
-      g.size = vector<3>(r, size, robot, "edge lengths (m)", Domain::positive);
-      if (g.size.minCoeff() < kMinLength)
-        r.fail(size, fmt::format("every edge must be at least {:g} m, got {}", kMinLength,
-                                 pointText<3>(g.size)));
+      g.size = vector<3>(r, size, robot, "edge lengths (m)");
+      if (!(g.size.minCoeff() >= kMinLength))
+        r.fail(size, fmt::format("every edge length must be > 0 (at least {:g} m), got {}",
+                                 kMinLength, pointText<3>(g.size)));
       if (g.size.maxCoeff() > kMaxObstacleExtent)
         r.fail(size, fmt::format("edges beyond {:g} m are not supported, got {}",
                                  kMaxObstacleExtent, pointText<3>(g.size)));

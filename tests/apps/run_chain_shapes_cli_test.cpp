@@ -32,7 +32,7 @@ const std::vector<BadShape>& badShapes() {
       {"box_zero_size",
        "[{center: [0.9, 0.9, 0.9], radius: 0.01}, {center: [0.9, -0.9, 0.9], radius: 0.01},\n"
        " {shape: box, center: [0.8, 0, 0.2], size: [0.1, 0, 0.1]}]",
-       "obstacles[2].size", "must be numbers > 0"},
+       "obstacles[2].size", "every edge length must be > 0"},
       {"plane_zero_normal", "[{shape: plane, point: [0, 0, -0.1], normal: [0, 0, 0]}]",
        "obstacles[0].normal", "the normal must not be zero"},
       {"cylinder_zero_axis",
@@ -44,7 +44,7 @@ const std::vector<BadShape>& badShapes() {
       {"sphere_negative_radius", "[{shape: sphere, center: [0.8, 0, 0.2], radius: -0.1}]",
        "obstacles[0].radius", "must be a number > 0"},
       {"box_not_finite", "[{shape: box, center: [0.8, .nan, 0.2], size: [0.1, 0.1, 0.1]}]",
-       "obstacles[0].center", "NaN and infinity are not allowed"},
+       "obstacles[0].center[1]", "NaN and infinity are not allowed"},
       {"start_penetrates_a_box",
        "[{shape: box, center: [0.3, 0, 0.6], size: [0.4, 0.4, 0.02]}]", "start",
        "touches or penetrates obstacles[0] (a box)"},

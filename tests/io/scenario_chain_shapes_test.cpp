@@ -60,7 +60,7 @@ TEST(ScenarioChainShapes, EveryShapeIsReadIntoItsGeometry) {
       "     orientation: {rpy: [0, 0, 1.5707963267948966]}}\n"
       "  - {shape: capsule, from: [0.8, -0.2, 0.3], to: [0.8, 0.2, 0.3], radius: 0.03}\n"
       "  - {shape: cylinder, center: [-0.5, 0.2, 0.3], axis: [0, 0, 2], height: 0.4, radius: 0.04}\n"
-      "  - {shape: plane, point: [0, 0, -0.05], normal: [0, 0, 3]}\n");
+      "  - {shape: plane, point: [0, 0, -0.2], normal: [0, 0, 3]}\n");
   ASSERT_EQ(s.obstacles.size(), 6u);
   for (std::size_t i = 0; i < 6; ++i) {
     EXPECT_EQ(s.obstacles[i].index, static_cast<int>(i));
@@ -84,7 +84,7 @@ TEST(ScenarioChainShapes, EveryShapeIsReadIntoItsGeometry) {
   EXPECT_EQ(cyl.height, 0.4);
   const auto& plane = std::get<geometry::HalfSpace>(s.obstacles[5].shape.shape);
   EXPECT_EQ(plane.normal, Vec3::UnitZ());
-  EXPECT_EQ(plane.point, Vec3(0, 0, -0.05));
+  EXPECT_EQ(plane.point, Vec3(0, 0, -0.2));
   // Self-collision is on by default for an arm with collision shapes; no obstacle repulsion
   // without the key.
   EXPECT_TRUE(s.repulsion.self.enabled);
@@ -129,10 +129,14 @@ std::string sphereOnLink(const std::string& link) {
 }
 
 TEST(ScenarioChainShapes, AStartThatPenetratesNamesTheObstacleAndTheLink) {
+  // (the first link in the file's order whose shape holds that point is named)
   expectError(std::string(kPanda) + sphereOnLink("panda_link3"), "start",
-              "the arm's link 'panda_link3' touches or penetrates obstacles[1]");
-  // A plane above the whole arm: every link is inside it; the message names one of them.
-  expectError(std::string(kPanda) + "obstacles: [{shape: plane, point: [0, 0, 2], normal: [0, 0, -1]}]\n",
+              "the arm's link 'panda_link");
+  expectError(std::string(kPanda) + sphereOnLink("panda_link3"), "start",
+              "touches or penetrates obstacles[1] (center (");
+  // The half-space above z = 0.6 m (normal down): the tool point (z = 0.49 m) is free, the
+  // forearm (up to 0.79 m) is not.
+  expectError(std::string(kPanda) + "obstacles: [{shape: plane, point: [0, 0, 0.6], normal: [0, 0, -1]}]\n",
               "start", "touches or penetrates obstacles[0] (a plane)");
 }
 
@@ -140,7 +144,9 @@ TEST(ScenarioChainShapes, AStartThatPenetratesNamesTheObstacleAndTheLink) {
 // seed among random postures.
 ChainVec selfPenetratingPosture(std::string& links) {
   const Chain arm = loadBundledArm("panda");
-  const ArmRepulsionModel model = makeArmRepulsionModel(arm, 0);
+  // the loader's self pairs: no robot.home, pairs within 2R at q = 0 left out
+  const ArmRepulsionModel model =
+      makeArmRepulsionModel(arm, 0, {}, 2.0 * ChainScenario::defaultArmRepulsion().self.range);
   ChainData kin = makeChainData(arm);
   std::vector<geometry::Shape> posed(arm.shapes.size());
   std::mt19937_64 rng(5);
@@ -152,12 +158,13 @@ ChainVec selfPenetratingPosture(std::string& links) {
     chainKinematics(arm, kin, q);
     poseChainShapes(arm, kin, model.shapes, posed);
     for (const ShapePair& p : model.self_pairs) {
-      if (geometry::signedDistance(posed[static_cast<std::size_t>(p.a)],
-                                   posed[static_cast<std::size_t>(p.b)]).distance < -0.005) {
-        links = fmt::format("'{}' and '{}'", arm.shapes[static_cast<std::size_t>(p.a)].link,
-                            arm.shapes[static_cast<std::size_t>(p.b)].link);
-        return q;
-      }
+      const double d = geometry::signedDistance(posed[static_cast<std::size_t>(p.a)],
+                                                posed[static_cast<std::size_t>(p.b)]).distance;
+      if (d > 0.0) continue;
+      if (d > -0.005) break;  // the first touching pair must be clearly inside
+      links = fmt::format("'{}' and '{}'", arm.shapes[static_cast<std::size_t>(p.a)].link,
+                          arm.shapes[static_cast<std::size_t>(p.b)].link);
+      return q;
     }
   }
   return {};
@@ -183,9 +190,9 @@ TEST(ScenarioChainShapes, DegenerateShapesNameTheKey) {
     return p + "obstacles:\n  - {center: [0.9, 0.9, 0.9], radius: 0.01}\n  - {center: [0.9, -0.9, 0.9], radius: 0.01}\n  - " + item + "\n";
   };
   expectError(obs("{shape: box, center: [0.8, 0, 0.2], size: [0.1, 0, 0.1]}"), "obstacles[2].size",
-              "must be numbers > 0");
+              "every edge length must be > 0 (at least 1e-09 m), got (0.1, 0, 0.1)");
   expectError(obs("{shape: box, center: [0.8, 0, 0.2], size: [0.1, -0.2, 0.1]}"), "obstacles[2].size",
-              "> 0");
+              "every edge length must be > 0");
   expectError(obs("{shape: box, center: [0.8, 0, 0.2], size: [0.1, 0.1]}"), "obstacles[2].size",
               "expected 3");
   expectError(obs("{shape: box, center: [0.8, 0, 0.2], size: [0.1, 0.1, 0.1], orientation: "
@@ -203,9 +210,9 @@ TEST(ScenarioChainShapes, DegenerateShapesNameTheKey) {
               "obstacles[2].height", "> 0");
   expectError(obs("{shape: plane, point: [0, 0, -0.1], normal: [0, 0, 0]}"), "obstacles[2].normal",
               "the normal must not be zero");
-  expectError(obs("{shape: plane, point: [0, 0, .nan], normal: [0, 0, 1]}"), "obstacles[2].point",
+  expectError(obs("{shape: plane, point: [0, 0, .nan], normal: [0, 0, 1]}"), "obstacles[2].point[2]",
               "NaN and infinity are not allowed");
-  expectError(obs("{shape: box, center: [0.8, 0, 0.2], size: [0.1, 0.1, .inf]}"), "obstacles[2].size",
+  expectError(obs("{shape: box, center: [0.8, 0, 0.2], size: [0.1, 0.1, .inf]}"), "obstacles[2].size[2]",
               "NaN and infinity are not allowed");
   expectError(obs("{shape: sphere, center: [0.8, 0, 0.2], radius: 0.02, velocity: [1e9, 0, 0]}"),
               "obstacles[2].velocity", "speeds beyond");

@@ -361,7 +361,7 @@ struct ArmScenarioOutcome {
   ArmLoopOutcome loop;              // FCL's clearances over the recorded rows, reached, error
   double recorded_min_clearance = 0.0;      // the run's own summary (min_clearance) [m]
   double recorded_min_self_clearance = 0.0; // (min_self_clearance) [m]
-  double max_clearance_gap = 0.0;   // max |recorded clearance − FCL's| over the rows [m]
+  double max_clearance_gap = 0.0;   // max |recorded clearance − FCL's| over the rows apart [m]
   std::string recorded_closest_link;        // at the smallest recorded clearance
   int status = 0;
 };
@@ -390,7 +390,9 @@ inline ArmScenarioOutcome runArmScenario(const ChainScenario& sc) {
     }
     out.loop.min_self_clearance = std::min(out.loop.min_self_clearance, cl.self);
     if (row.has_obstacles) {
-      out.max_clearance_gap = std::max(out.max_clearance_gap, std::abs(row.clearance - cl.obstacles));
+      // where apart (a penetration's depth is FCL's contact depth, not the same measure)
+      if (cl.obstacles > 0.0)
+        out.max_clearance_gap = std::max(out.max_clearance_gap, std::abs(row.clearance - cl.obstacles));
       if (row.clearance < best) {
         best = row.clearance;
         out.recorded_closest_link = std::string(row.closest_link);
