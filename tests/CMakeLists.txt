@@ -61,9 +61,10 @@ set_tests_properties(report_browser PROPERTIES FIXTURES_REQUIRED report_browser 
 
 # The 3-D views (view.html, docs/report.md) in the same browser, with software WebGL: `impnav run`
 # writes a thesis elbow3 run around a sphere, a planar2 run around a circle, a planar2 run
-# after a moving target, and a Panda run to a pose (an arm from a file, drawn as its collision
-# shapes) (the viewer bundle comes from view/, built by scripts/setup.sh), and check_view.mjs
-# opens each one.
+# after a moving target, a Panda run to a pose (an arm from a file, drawn as its collision
+# shapes) and a Panda run whose forearm is pushed under a bar (whole-arm repulsion: the pairs of
+# its link shapes) (the viewer bundle comes from view/, built by scripts/setup.sh), and
+# check_view.mjs opens each one.
 # (not under browser/: the report fixture empties that folder first)
 set(IMPNAV_VIEW_RUNS ${CMAKE_CURRENT_BINARY_DIR}/browser_views)
 add_test(NAME view_browser_fixture
@@ -71,7 +72,8 @@ add_test(NAME view_browser_fixture
     ${PROJECT_SOURCE_DIR}/scenarios/thesis/fig4_3_4.yaml
     ${PROJECT_SOURCE_DIR}/scenarios/thesis/fig4_2_2.yaml
     ${PROJECT_SOURCE_DIR}/scenarios/thesis/fig3_5_3.yaml
-    ${PROJECT_SOURCE_DIR}/scenarios/examples/17_panda_pose.yaml)
+    ${PROJECT_SOURCE_DIR}/scenarios/examples/17_panda_pose.yaml
+    ${PROJECT_SOURCE_DIR}/scenarios/examples/18_panda_bar.yaml)
 set_tests_properties(view_browser_fixture PROPERTIES FIXTURES_SETUP view_browser TIMEOUT 300)
 # ... and synthesized runs with every obstacle shape the page draws, moving ones among them (and
 # a Panda run given obstacles afterwards: the closest-point pairs of its link shapes).
@@ -87,7 +89,7 @@ add_test(NAME view_browser
   COMMAND ${IMPNAV_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_view.mjs
     ${IMPNAV_VIEW_RUNS}/fig4_3_4/view.html ${IMPNAV_VIEW_RUNS}/fig4_2_2/view.html
     ${IMPNAV_VIEW_RUNS}/fig3_5_3/view.html
-    ${IMPNAV_VIEW_RUNS}/17_panda_pose/view.html
+    ${IMPNAV_VIEW_RUNS}/17_panda_pose/view.html ${IMPNAV_VIEW_RUNS}/18_panda_bar/view.html
     ${CMAKE_CURRENT_BINARY_DIR}/browser_shapes/shapes_spatial/view.html
     ${CMAKE_CURRENT_BINARY_DIR}/browser_shapes/shapes_planar/view.html
     ${CMAKE_CURRENT_BINARY_DIR}/browser_shapes/shapes_panda/view.html

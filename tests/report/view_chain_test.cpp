@@ -305,6 +305,51 @@ TEST(ViewChain, ClosestLinkPerFrameWithQuotedNames) {
   EXPECT_EQ(j["frames"], lines.size() - 1);
 }
 
+// A real whole-arm run (controller.repulsion on an arm from a file, docs/whole-arm.md): the
+// pairs the view computes from the recorded joints agree with the run's own whole-arm clearance
+// column — a pair in every frame whose clearance is within the range, the nearest at that
+// clearance — and the link the run names as closest is among them.
+TEST(ViewChain, PairsAgreeWithTheRunsWholeArmClearance) {
+  const fs::path dir = runOf(R"yaml(
+name: panda_bar_view
+robot: {model: panda}
+start: {joints: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]}
+target: [0.35, 0.45, 0.30]
+obstacles:
+  - {shape: capsule, from: [-0.15, 0.22, 0.70], to: [0.30, 0.22, 0.70], radius: 0.02}
+controller:
+  stiffness: 9.0
+  damping: 6.0
+  nullspace: {posture: [0, -0.785, 0, -2.356, 0, 1.571, 0.785], stiffness: 2.0, damping: 3.0}
+  repulsion: {gain: 3000, range: 0.05, damping: 10}
+simulation: {dt: 0.002, duration: 2.5}
+)yaml", "bar");
+  const ViewData v = loadViewData(dir);
+  const json& j = v.json;
+  ASSERT_EQ(j["range"], 0.05);
+  ASSERT_TRUE(j.contains("closest_link"));
+  std::size_t acting = 0;
+  for (std::size_t f = 0; f < v.frames; ++f) {
+    const json& pair = j["pairs"][f];
+    const double clearance = j["clearance"][f];
+    if (clearance > 0.05 + 1e-5) {
+      EXPECT_TRUE(pair.empty()) << "frame " << f << ", clearance " << clearance;
+      continue;
+    }
+    if (clearance > 0.05 - 1e-5) continue;  // on the edge: either
+    ASSERT_FALSE(pair.empty()) << "frame " << f << ", clearance " << clearance;
+    double nearest = 1e9;
+    for (std::size_t k = 0; k < pair.size() / 6; ++k)
+      nearest = std::min(nearest, (vec(pair, 6 * k) - vec(pair, 6 * k + 3)).norm());
+    EXPECT_NEAR(nearest, clearance, 3e-5) << "frame " << f;
+    ++acting;
+  }
+  EXPECT_GT(acting, 10u);
+  bool forearm = false;
+  for (const json& name : j["closest_links"]) forearm = forearm || name == "panda_link5";
+  EXPECT_TRUE(forearm) << j["closest_links"].dump();
+}
+
 // The thesis-figures report links a chain run's view as any run's.
 TEST(ViewChain, TheReportLinksAChainRunsView) {
   const fs::path dir = runOf(kPanda, "report");
