@@ -353,8 +353,12 @@ double defaultSceneMargin(const YAML::Node& base, const Sweep::Impl& p) {
     mergeInto(trial, o);
     const AnyScenario sc = parseScenario(dumpYaml(trial), p.origin);
     std::visit([&](const auto& x) {
-      if constexpr (!std::is_same_v<std::decay_t<decltype(x)>, ChainScenario>)
+      // The obstacles' field: the tool point's (thesis arms) or the whole arm's (arms from files).
+      if constexpr (std::is_same_v<std::decay_t<decltype(x)>, ChainScenario>) {
+        if (x.repulsion.obstacles.enabled) range = std::max(range, x.repulsion.obstacles.range);
+      } else {
         if (x.controller.repulsion.enabled) range = std::max(range, x.controller.repulsion.range);
+      }
       tolerance = std::max(tolerance, x.tolerance);
     }, sc);
   }

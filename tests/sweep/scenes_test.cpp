@@ -181,5 +181,25 @@ scenes:
   }
 }
 
+// The scenes keep the whole arm's repulsion range (+ the tolerance) around the endpoints of an arm
+// from a file, as they keep the tool point's for the thesis arms.
+TEST(SweepChain, SceneMarginIsTheBasesRepulsionRangeAndTolerance) {
+  const std::string spec = R"(
+seed: 4
+base:
+  robot: {model: panda}
+  start: [0.40, -0.15, 0.40]
+  target: [0.45, 0.15, 0.40]
+  controller: {repulsion: {gain: 3000, range: 0.05, damping: 10}}
+  simulation: {duration: 0.1}
+scenes:
+  count: 1
+  obstacles: [1, 1]
+  radius: [0.02, 0.03]
+)";
+  const Sweep s = Sweep::parse(spec, "panda-margin.yaml", SweepOptions{});
+  EXPECT_DOUBLE_EQ(s.sceneMargin(), 0.05 + 0.002);
+}
+
 }  // namespace
 }  // namespace impnav
