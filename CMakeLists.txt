@@ -112,6 +112,13 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/impnavConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/impnavConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/impnav)
 
+# The independent FCL checker of arm postures (fcl_check/, header-only): for the tests and
+# impnav_clutter_bench only, never for libimpnav or the CLI.
+find_package(fcl QUIET)
+if(fcl_FOUND)
+  add_subdirectory(fcl_check)
+endif()
+
 if(IMPNAV_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

@@ -9,7 +9,7 @@ include(GoogleTest)
 file(GLOB_RECURSE IMPNAV_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(impnav_tests ${IMPNAV_TEST_SOURCES})
 target_include_directories(impnav_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(impnav_tests PRIVATE impnav GTest::gtest GTest::gtest_main mujoco::mujoco fcl
+target_link_libraries(impnav_tests PRIVATE impnav GTest::gtest GTest::gtest_main mujoco::mujoco impnav_fcl_check
   fmt::fmt nlohmann_json::nlohmann_json yaml-cpp impnav_warnings impnav_build_flags)
 target_compile_definitions(impnav_tests PRIVATE
   IMPNAV_CLI_PATH="$<TARGET_FILE:impnav_cli>"
@@ -26,7 +26,7 @@ gtest_discover_tests(impnav_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 # test; built only when asked for (--target impnav_whole_arm_rates).
 add_executable(impnav_whole_arm_rates EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/tools/whole_arm_rates.cpp)
 target_include_directories(impnav_whole_arm_rates PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(impnav_whole_arm_rates PRIVATE impnav fcl impnav_warnings impnav_build_flags)
+target_link_libraries(impnav_whole_arm_rates PRIVATE impnav impnav_fcl_check impnav_warnings impnav_build_flags)
 
 # An outside project finds the installed impnav with find_package(impnav).
 add_test(NAME find_package_consumer

@@ -1,9 +1,9 @@
 # impnav_clutter_bench: the cluttered-workspace benchmark (docs/benchmark.md). OMPL (Debian
-# libompl-dev) and FCL (libfcl-dev) are linked to this program only, never to libimpnav or the
+# libompl-dev) and FCL (libfcl-dev, through the checker target impnav_fcl_check) are linked to
+# this program (and FCL to the tests) only, never to libimpnav or the
 # impnav CLI; without OMPL the program is left out.
 find_package(ompl QUIET)
-find_package(fcl QUIET)
-if(NOT ompl_FOUND OR NOT fcl_FOUND)
+if(NOT ompl_FOUND OR NOT TARGET impnav_fcl_check)
   message(STATUS "impnav_clutter_bench: OMPL or FCL not found (scripts/setup.sh installs them), left out")
   return()
 endif()
@@ -11,10 +11,10 @@ endif()
 # OMPL_LIBRARIES, which libompl-dev does not install; libompl.so itself is enough (it names its
 # Boost runtime libraries).
 find_library(IMPNAV_OMPL_LIBRARY ompl HINTS ${OMPL_LIBRARY_DIR} REQUIRED)
-add_executable(impnav_clutter_bench main.cpp fcl_judge.cpp rrt_connect.cpp results.cpp)
+add_executable(impnav_clutter_bench main.cpp rrt_connect.cpp results.cpp)
 target_include_directories(impnav_clutter_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(impnav_clutter_bench SYSTEM PRIVATE ${OMPL_INCLUDE_DIR})
-target_link_libraries(impnav_clutter_bench PRIVATE impnav ${IMPNAV_OMPL_LIBRARY} fcl CLI11::CLI11 fmt::fmt
+target_link_libraries(impnav_clutter_bench PRIVATE impnav impnav_fcl_check ${IMPNAV_OMPL_LIBRARY} CLI11::CLI11 fmt::fmt
   nlohmann_json::nlohmann_json impnav_warnings impnav_build_flags)
 message(STATUS "impnav_clutter_bench: with OMPL ${OMPL_VERSION}")
 

@@ -2,7 +2,8 @@
 // seeded problems of every scene family for the Panda and the UR5e (bench/scene_families.hpp),
 // runs impnav's whole-arm controller, its tool-only (thesis) variant, a plain potential field
 // (bench/reactive_run.hpp) and OMPL's RRT-Connect (rrt_connect.hpp) on each, judges every
-// recorded trajectory / path with FCL (fcl_judge.hpp), and writes OUT/results.csv,
+// recorded trajectory / path with FCL (the judge below: the one FCL checker of the project,
+// fcl_check/impnav_fcl/arm_checker.hpp), and writes OUT/results.csv,
 // OUT/summary.json and the pictures (results.hpp).
 //
 // A separate program, not part of libimpnav or of the `impnav` CLI: it links OMPL and FCL, which
@@ -19,11 +20,13 @@
 #include <sstream>
 #include <thread>
 
-#include "fcl_judge.hpp"
 #include "impnav/bench/arm_collision.hpp"
 #include "impnav/bench/reactive_run.hpp"
 #include "impnav/core/error.hpp"
+#include "impnav/io/run.hpp"
 #include "impnav/model/chain_kinematics.hpp"
+#include "impnav/report/plot.hpp"
+#include "impnav_fcl/arm_checker.hpp"
 #include "results.hpp"
 #include "rrt_connect.hpp"
 
@@ -33,6 +36,24 @@ using namespace impnav::clutter;
 namespace {
 
 constexpr double kPathStep = 0.005;  // the planner's path is judged every 5 mrad of joint motion
+
+// The judge: FCL on every link–obstacle pair and on the self pairs the controller and the planner
+// use (ArmCollision::selfPairs: shapes of non-adjacent bodies that do not touch at the zero or the
+// home posture); pairs whose FCL boxes are farther apart than kJudgeRange are not computed, and
+// the clearances are capped there.
+constexpr double kJudgeRange = 0.05;  // [m]
+using FclJudge = fclcheck::FclArmChecker;
+
+struct JudgedPosture {
+  bool collision = false;
+  double clearance = kJudgeRange;       // min link–obstacle distance, capped [m] (< 0: depth)
+  double self_clearance = kJudgeRange;  // min self-pair distance, capped [m]
+};
+
+JudgedPosture judgePosture(FclJudge& judge, const ChainVec& q) {
+  const fclcheck::ArmStepClearance c = judge.check(q);
+  return {c.collision, std::min(c.obstacles, kJudgeRange), std::min(c.self, kJudgeRange)};
+}
 
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
@@ -57,7 +78,7 @@ MethodResult judgeReactive(const bench::BenchArm& arm, const bench::BenchProblem
   m.method = bench::toString(method);
   m.clearance = m.self_clearance = kJudgeRange;
   for (const ChainVec& q : o.q) {
-    const JudgedPosture j = judge.judge(q);
+    const JudgedPosture j = judgePosture(judge, q);
     m.collided = m.collided || j.collision;
     m.clearance = std::min(m.clearance, j.clearance);
     m.self_clearance = std::min(m.self_clearance, j.self_clearance);
@@ -69,8 +90,8 @@ MethodResult judgeReactive(const bench::BenchArm& arm, const bench::BenchProblem
   m.end_time = o.end_time;
   m.work = o.steps;
   m.path_length = jointLength(o.q);
-  m.compute_seconds = o.control_seconds;
-  m.per_step_us = o.steps > 0 ? 1e6 * o.control_seconds / static_cast<double>(o.steps) : 0.0;
+  m.compute_seconds = o.compute_seconds;
+  m.per_step_us = o.steps > 0 ? 1e6 * o.compute_seconds / static_cast<double>(o.steps) : 0.0;
   m.failure = !o.finite ? "blew_up" : m.collided ? "collision" : m.joint_limit ? "joint_limit"
             : !o.reached ? (o.stalled ? "stalled" : "not_reached") : "";
   m.success = m.failure.empty();
@@ -97,7 +118,7 @@ MethodResult judgePlanner(const bench::BenchArm& arm, const bench::BenchProblem&
     const int pieces = std::max(1, static_cast<int>(std::ceil(d.cwiseAbs().maxCoeff() / kPathStep)));
     for (int k = 0; k <= pieces; ++k) {
       if (k == 0 && s > 0) continue;
-      const JudgedPosture j = judge.judge(o.path[s] + (static_cast<double>(k) / pieces) * d);
+      const JudgedPosture j = judgePosture(judge, o.path[s] + (static_cast<double>(k) / pieces) * d);
       m.collided = m.collided || j.collision;
       m.clearance = std::min(m.clearance, j.clearance);
       m.self_clearance = std::min(m.self_clearance, j.self_clearance);
@@ -120,6 +141,40 @@ MethodResult judgePlanner(const bench::BenchArm& arm, const bench::BenchProblem&
   return m;
 }
 
+struct Job {
+  std::size_t arm;
+  bench::SceneFamily family;
+  int index;
+};
+
+// The impnav methods' runs of the problems as impnav run folders (the chain simulation's own
+// outputs and path pictures: the arm as a stick figure, the obstacles' outlines), each the
+// problem's ChainScenario (bench::benchScenario) run for the whole duration.
+void writeRuns(const std::vector<bench::BenchArm>& arms, const std::vector<Job>& jobs,
+               const std::vector<ProblemResult>& results, const std::vector<std::string>& methods,
+               const bench::ReactiveSettings& rs, const std::string& dir, bool pictures) {
+  RunOptions ro;
+  ro.force = true;
+  if (pictures)
+    ro.plot = [](const std::filesystem::path& run, const std::filesystem::path&) {
+      PlotOptions po;
+      po.svg = false;
+      plotRun(run, po);
+    };
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    if (!results[j].problem.valid) continue;
+    for (const std::string& m : methods) {
+      bench::ReactiveMethod method;
+      if (m == "impnav_whole_arm") method = bench::ReactiveMethod::whole_arm;
+      else if (m == "impnav_tool_only") method = bench::ReactiveMethod::tool_only;
+      else continue;
+      const ChainScenario sc = bench::benchScenario(arms[jobs[j].arm], results[j].problem, method, rs);
+      const RunOutcome o = runScenario(AnyScenario(sc), dir, ro);
+      std::fprintf(stderr, "  run %s: %s\n", o.dir.c_str(), o.reached ? "reached" : "not reached");
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -131,6 +186,7 @@ int main(int argc, char** argv) {
   bench::ReactiveSettings rs;
   RrtSettings rrt;
   bool pictures = true;
+  std::string runs_dir;
   app.add_option("--arms", arms_s, "comma-separated: panda, ur5e");
   app.add_option("--families", families_s, "comma-separated: shelf, cage, boxes, bars, under");
   app.add_option("--methods", methods_s, "comma-separated: impnav_whole_arm, impnav_tool_only, potential_field, rrt_connect");
@@ -143,6 +199,9 @@ int main(int argc, char** argv) {
   app.add_option("--rrt-max-seconds", rrt.max_seconds, "RRT-Connect's wall-clock guard [s]")->check(CLI::PositiveNumber);
   app.add_option("--out", out_dir, "output folder");
   app.add_flag("!--no-pictures", pictures, "skip the gnuplot pictures");
+  app.add_option("--runs", runs_dir,
+                 "also write each impnav method's run of each problem as an impnav run folder "
+                 "(trajectory.csv, summary.json, path pictures) under this folder, run to the end");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -155,7 +214,6 @@ int main(int argc, char** argv) {
       if (m != "impnav_whole_arm" && m != "impnav_tool_only" && m != "potential_field" && m != "rrt_connect")
         throw Error("--methods: unknown method '" + m + "'");
 
-    struct Job { std::size_t arm; bench::SceneFamily family; int index; };
     std::vector<Job> jobs;
     for (std::size_t a = 0; a < arms.size(); ++a)
       for (bench::SceneFamily f : families)
@@ -170,7 +228,8 @@ int main(int argc, char** argv) {
         r.problem = bench::makeProblem(arm, jobs[j].family, jobs[j].index);
         if (r.problem.valid) {
           bench::ArmCollision pairs(*arm.chain, {}, std::vector<ChainVec>{arm.home});
-          FclJudge judge(*arm.chain, r.problem.obstacles, pairs.selfPairs());
+          FclJudge judge(*arm.chain, std::span<const geometry::Shape>(r.problem.obstacles), kJudgeRange);
+          judge.setSelfPairs(std::span<const ShapePair>(pairs.selfPairs()));
           for (const std::string& m : methods) {
             if (m == "rrt_connect") r.methods.push_back(judgePlanner(arm, r.problem, rrt, judge, rs.tolerance));
             else if (m == "impnav_whole_arm") r.methods.push_back(judgeReactive(arm, r.problem, bench::ReactiveMethod::whole_arm, rs, judge));
@@ -214,6 +273,7 @@ int main(int argc, char** argv) {
     }
     std::fprintf(stderr, "impnav_clutter_bench: %zu problems in %.1f s -> %s\n", jobs.size(),
                  info.wall_seconds, out_dir.c_str());
+    if (!runs_dir.empty()) writeRuns(arms, jobs, results, methods, rs, runs_dir, pictures);
   } catch (const Error& e) {
     std::fprintf(stderr, "impnav_clutter_bench: %s\n", e.what());
     return 2;

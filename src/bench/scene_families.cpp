@@ -261,7 +261,7 @@ BenchProblem makeProblem(const BenchArm& arm, SceneFamily family, int index) {
       p.start_q = q0;
       p.target = target;
       p.target_q = r.q;
-      const ArmClearance c0 = check.clearance(q0, 1.0), c1 = check.clearance(r.q, 1.0);
+      const ArmClearance c0 = check.clearance(q0), c1 = check.clearance(r.q);
       p.start_clearance = std::min(c0.obstacles, c0.self);
       p.target_clearance = std::min(c1.obstacles, c1.self);
       return p;

@@ -32,7 +32,7 @@ TEST(ArmCollision, ClearancesAgreeWithFclOnRandomPostures) {
       ChainVec q = p.start_q + (p.target_q - p.start_q) * (k / 39.0);
       for (int i = 0; i < chain.dof; ++i)
         q[i] = std::clamp(q[i] + u(rng), chain.joints[i].q_min, chain.joints[i].q_max);
-      const ArmClearance ours = check.clearance(q, 10.0);
+      const ArmClearance ours = check.clearance(q);
       const testsupport::ArmStepClearance theirs = fcl.check(q, 0.0);
       SCOPED_TRACE(std::string(name) + " posture " + std::to_string(k));
       // Apart: the distances agree (FCL's GJK on the UR5e's cylinders to about 1e-4 m,

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "impnav/geometry/shapes.hpp"
+#include "impnav_fcl/arm_checker.hpp"
 
 namespace impnav::geometry::testsupport {
 
@@ -77,62 +78,10 @@ inline double supportValue(const Shape& s, const Vec3& n) {
 
 // ---- FCL ----
 
-struct FclObject {
-  std::shared_ptr<fcl::CollisionGeometryd> geometry;
-  fcl::Transform3d pose = fcl::Transform3d::Identity();
-};
-
-inline Mat3 rotationTakingZTo(const Vec3& axis) {
-  return Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), axis).toRotationMatrix();
-}
-
-// A half-space as FCL's Halfspace (collide) or, for distance queries (FCL has no GJK support
-// function for half-spaces), as a box of edge `big` whose top face is the plane.
-inline FclObject toFcl(const Shape& s, bool halfspace_as_box = true, double big = 20.0) {
-  FclObject o;
-  switch (kindOf(s)) {
-    case ShapeKind::sphere: {
-      const auto& v = std::get<Sphere>(s);
-      o.geometry = std::make_shared<fcl::Sphered>(v.radius);
-      o.pose.translation() = v.center;
-      break;
-    }
-    case ShapeKind::box: {
-      const auto& v = std::get<Box>(s);
-      o.geometry = std::make_shared<fcl::Boxd>(v.size);
-      o.pose.linear() = v.rotation;
-      o.pose.translation() = v.center;
-      break;
-    }
-    case ShapeKind::capsule: {
-      const auto& v = std::get<Capsule>(s);
-      const Vec3 ab = v.b - v.a;
-      o.geometry = std::make_shared<fcl::Capsuled>(v.radius, ab.norm());
-      o.pose.linear() = rotationTakingZTo(ab.normalized());
-      o.pose.translation() = 0.5 * (v.a + v.b);
-      break;
-    }
-    case ShapeKind::cylinder: {
-      const auto& v = std::get<Cylinder>(s);
-      o.geometry = std::make_shared<fcl::Cylinderd>(v.radius, v.height);
-      o.pose.linear() = rotationTakingZTo(v.axis);
-      o.pose.translation() = v.center;
-      break;
-    }
-    case ShapeKind::halfspace: {
-      const auto& v = std::get<HalfSpace>(s);
-      if (halfspace_as_box) {
-        o.geometry = std::make_shared<fcl::Boxd>(big, big, big);
-        o.pose.linear() = rotationTakingZTo(v.normal);
-        o.pose.translation() = v.point - 0.5 * big * v.normal;
-      } else {
-        o.geometry = std::make_shared<fcl::Halfspaced>(v.normal, v.normal.dot(v.point));
-      }
-      break;
-    }
-  }
-  return o;
-}
+// The shapes for FCL: the one conversion of the project (fcl_check/impnav_fcl/arm_checker.hpp).
+using fclcheck::FclObject;
+using fclcheck::rotationTakingZTo;
+using fclcheck::toFcl;
 
 struct FclDistance {
   double distance = 0.0;

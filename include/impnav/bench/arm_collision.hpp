@@ -27,7 +27,7 @@ namespace impnav::bench {
 struct ArmClearance {
   double obstacles = std::numeric_limits<double>::infinity();  // min link–obstacle distance [m]
   double self = std::numeric_limits<double>::infinity();       // min over the self pairs [m]
-  int shape = -1;       // the Chain::shapes index of the closest link shape (-1: none within cutoff)
+  int shape = -1;       // the Chain::shapes index of the closest link shape (-1: no obstacle)
   int obstacle = -1;    // the closest obstacle
 };
 
@@ -36,12 +36,13 @@ class ArmCollision {
   ArmCollision(const Chain& chain, std::vector<geometry::Shape> obstacles,
                std::span<const ChainVec> reference = {});
 
-  // The clearances at q: exact where a pair is closer than `cutoff` [m], else `cutoff` (every
-  // pair is then farther).
-  ArmClearance clearance(const ChainVec& q, double cutoff = 0.1);
+  // The exact clearances at q: armClearance (control/arm_repulsion.hpp) on every pair, the one
+  // clearance computation of the whole-arm repulsion and of the chain simulation's records.
+  ArmClearance clearance(const ChainVec& q);
 
   // True when every link–obstacle pair is farther than `obstacle_margin` [m] and every self pair
-  // farther than `self_margin` [m]; stops at the first pair that is not.
+  // farther than `self_margin` [m]; stops at the first pair that is not (the planner's validity
+  // check: a threshold, cheaper than the smallest distance).
   bool isFree(const ChainVec& q, double obstacle_margin, double self_margin);
 
   const std::vector<ShapePair>& selfPairs() const { return model_.self_pairs; }
@@ -56,6 +57,7 @@ class ArmCollision {
   ArmRepulsionData data_;
   ChainData kin_;
   std::vector<geometry::Shape> obstacles_;
+  std::vector<geometry::MovingShape> moving_;  // the same, static (armClearance's argument)
   std::vector<geometry::Bound> obstacle_bounds_;
   long queries_ = 0;
 };
