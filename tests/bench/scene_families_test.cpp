@@ -1,6 +1,6 @@
 // The benchmark's problem generator (src/bench/scene_families.cpp): every family makes valid
 // problems for both bundled arms whose start and target postures are free per the independent
-// checker (FCL, tests/support/fcl_arm_checker.hpp), whose target posture reaches the target point,
+// checker (FCL, fcl_check/impnav_fcl/arm_checker.hpp), whose target posture reaches the target point,
 // and which depend on the seed alone.
 #include "impnav/bench/scene_families.hpp"
 
@@ -85,6 +85,24 @@ TEST(SceneFamilyGenerator, AProblemDependsOnItsSeedAlone) {
     EXPECT_EQ(ca.radius, cb.radius);
   }
   EXPECT_NE(a.target, c.target);
+}
+
+// Panda cage 38 broke a condition in each of its first 200 draws (the limit was 200, and the
+// problem was not made): with more draws from the same stream it is made, free per FCL; a
+// problem made within 200 draws is the same as before (the draws before it are the same).
+TEST(SceneFamilyGenerator, AProblemNeedingMoreThan200DrawsIsMade) {
+  const BenchArm arm = makeBenchArm("panda");
+  const BenchProblem p = makeProblem(arm, SceneFamily::cage, 38);
+  ASSERT_TRUE(p.valid);
+  EXPECT_GT(p.draws, 200);
+  EXPECT_LE(p.draws, kMaxDraws);
+  ArmCollision pairs_of(*arm.chain, {}, std::vector<ChainVec>{arm.home});
+  testsupport::FclArmChecker fcl(*arm.chain, std::span<const geometry::Shape>(p.obstacles));
+  fcl.setSelfPairs(std::span<const ShapePair>(pairs_of.selfPairs()));
+  const testsupport::ArmStepClearance at_target = fcl.check(p.target_q, 0.0);
+  EXPECT_FALSE(at_target.collision);
+  EXPECT_GT(at_target.obstacles, 0.014);
+  EXPECT_GT(at_target.self, 0.004);
 }
 
 TEST(SceneFamilyGenerator, NamesRoundTripAndUnknownOnesAreRefused) {

@@ -41,7 +41,7 @@ namespace impnav::bench {
 
 enum class SceneFamily { shelf, cage, boxes, bars, under };
 inline constexpr int kFamilyCount = 5;
-inline constexpr int kMaxDraws = 200;
+inline constexpr int kMaxDraws = 1000;  // the Panda cage needs ~45 on average (one draw in ~50 has a free target posture)
 
 const char* toString(SceneFamily f);
 // "shelf" ... "under"; throws impnav::Error naming the word and the families otherwise.
