@@ -4,6 +4,8 @@
 //                                  bias, Λ, null space) + armRepulsionTorque with 10 boxes near
 //                                  the arm (each 2–4 cm from a link, inside R = 5 cm) and
 //                                  self-collision on
+//   BM_ControlStep_panda_boxes/N   the whole step with N such boxes (cost vs obstacles)
+//   BM_ControlStep_panda_shapes/S  the whole step with the first S of the Panda's shapes, 10 boxes
 //   BM_ArmRepulsion_panda_boxes/N  the repulsion alone against N such boxes (cost vs obstacles)
 //   BM_ArmRepulsion_panda_far/N    N boxes all 10–60 cm from the arm, beyond R (broad phase only)
 //   BM_ArmRepulsion_panda_shapes/S the first S of the Panda's shapes, 10 boxes (cost vs shapes)
@@ -80,10 +82,10 @@ ArmRepulsionParams benchParams() {
   return p;
 }
 
-void BM_ControlStep_panda_10boxes(benchmark::State& state) {
-  const Chain arm = loadBundledArm("panda");
+// The whole control step of `arm` among `obs` (at least `min_pairs` pairs in range at setup).
+void controlStep(benchmark::State& state, const Chain& arm,
+                 const std::vector<geometry::MovingShape>& obs, std::size_t min_pairs) {
   const ChainVec q = pandaQ(), qd = pandaQd();
-  const auto obs = boxesNear(arm, q, 10, 0.02, 0.04, 0.01);
   const ArmRepulsionModel model = makeArmRepulsionModel(arm, obs.size());
   ArmRepulsionData rep = makeArmRepulsionData(arm, model);
   ChainImpedanceData imp = makeChainImpedanceData(arm);
@@ -93,7 +95,7 @@ void BM_ControlStep_panda_10boxes(benchmark::State& state) {
   const ArmRepulsionParams p = benchParams();
   chainImpedanceTorque(arm, ip, imp, q, qd, target);
   armRepulsionTorque(arm, model, p, rep, imp.model, qd, obs, 0.0);
-  if (rep.contact_count < 10) state.SkipWithError("fewer than 10 pairs in range");
+  if (rep.contact_count < min_pairs) state.SkipWithError("fewer pairs in range than expected");
   ChainVec tau(7);
   for (auto _ : state) {
     benchmark::DoNotOptimize(q);
@@ -104,7 +106,31 @@ void BM_ControlStep_panda_10boxes(benchmark::State& state) {
   }
   state.counters["pairs_in_range"] = static_cast<double>(rep.contact_count);
 }
+
+void BM_ControlStep_panda_10boxes(benchmark::State& state) {
+  const Chain arm = loadBundledArm("panda");
+  controlStep(state, arm, boxesNear(arm, pandaQ(), 10, 0.02, 0.04, 0.01), 10);
+}
 BENCHMARK(BM_ControlStep_panda_10boxes);
+
+// The whole step against the number of boxes near the arm (the same placement as above).
+void BM_ControlStep_panda_boxes(benchmark::State& state) {
+  const Chain arm = loadBundledArm("panda");
+  const int n = static_cast<int>(state.range(0));
+  controlStep(state, arm, boxesNear(arm, pandaQ(), n, 0.02, 0.04, 0.01),
+              static_cast<std::size_t>(n));
+}
+BENCHMARK(BM_ControlStep_panda_boxes)->Arg(0)->Arg(1)->Arg(2)->Arg(5)->Arg(10)->Arg(20)->Arg(50);
+
+// The whole step against the number of link shapes: the first S of the Panda's 12, 10 boxes.
+void BM_ControlStep_panda_shapes(benchmark::State& state) {
+  const Chain full = loadBundledArm("panda");
+  const auto obs = boxesNear(full, pandaQ(), 10, 0.02, 0.04, 0.01);
+  Chain arm = full;
+  arm.shapes.resize(static_cast<std::size_t>(state.range(0)));
+  controlStep(state, arm, obs, 1);
+}
+BENCHMARK(BM_ControlStep_panda_shapes)->Arg(3)->Arg(6)->Arg(9)->Arg(12);
 
 void repulsionOnly(benchmark::State& state, const Chain& arm,
                    const std::vector<geometry::MovingShape>& obs, bool expect_contacts) {

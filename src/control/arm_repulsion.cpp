@@ -1,6 +1,7 @@
 #include "impnav/control/arm_repulsion.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 
@@ -61,6 +62,38 @@ double pairMass(const ArmRepulsionParams& p, double a) {
   return den > 0.0 ? 1.0 / den : 0.0;
 }
 
+// a = gᵀ M⁻¹ g = |L⁻¹ g|² with M = L Lᵀ (the controller's Cholesky factor): one forward
+// substitution, written out for n <= kMaxChainJoints (Eigen's dynamic-size triangular solver costs
+// several times as much at these sizes), with the reciprocals of L's diagonal computed once per
+// step (`inv_diag`). y = L⁻¹ g is left in `y`.
+using InverseDiagonal = std::array<double, kMaxChainJoints>;
+
+void inverseDiagonal(const Eigen::LLT<ChainMat>& llt, Eigen::Index n, InverseDiagonal& inv) {
+  const ChainMat& L = llt.matrixLLT();
+  for (Eigen::Index i = 0; i < n; ++i) inv[static_cast<std::size_t>(i)] = 1.0 / L(i, i);
+}
+
+double inverseMassQuadratic(const Eigen::LLT<ChainMat>& llt, const InverseDiagonal& inv,
+                            const ChainVec& g, ChainVec& y) {
+  const ChainMat& L = llt.matrixLLT();  // lower triangle = L
+  const Eigen::Index n = g.size();
+  double a = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    double s = g[i];
+    for (Eigen::Index j = 0; j < i; ++j) s -= L(i, j) * y[j];
+    y[i] = s * inv[static_cast<std::size_t>(i)];
+    a += y[i] * y[i];
+  }
+  return a;
+}
+
+// The bounding spheres alone (no capsule stage): for two link capsules the capsule stage would be
+// the exact distance that follows it.
+bool spheresMayBeWithin(const geometry::Bound& a, const geometry::Bound& b, double range) {
+  const double reach = range + a.radius + b.radius;
+  return reach >= 0.0 && (a.center - b.center).squaredNorm() <= reach * reach;
+}
+
 double fieldForce(const RepulsionParams& p, double r, double rdot) {
   const double gap = std::max(r, 0.0) - p.range;
   return p.gain * gap * gap + p.damping * std::max(0.0, -rdot);
@@ -106,13 +139,14 @@ ArmRepulsionData makeArmRepulsionData(const Chain& chain, const ArmRepulsionMode
   d.Ja = ChainJacobian::Zero(3, n);
   d.Jb = ChainJacobian::Zero(3, n);
   d.g = ChainVec::Zero(n);
-  d.Minv_g = ChainVec::Zero(n);
+  d.Linv_g = ChainVec::Zero(n);
   d.tau = ChainVec::Zero(n);
   return d;
 }
 
 void poseArm(const Chain& chain, const ArmRepulsionModel& model, ArmRepulsionData& d,
              const ChainData& kin) {
+  ++d.pose_stamp;
   poseChainShapes(chain, kin, model.shapes, d.posed);
   for (std::size_t i = 0; i < model.shapes.size(); ++i)
     d.link_bounds[i] = geometry::moved(model.bounds[i], bodyPose(kin, model.body[i]));
@@ -125,7 +159,9 @@ void poseObstacles(const ArmRepulsionModel& model, ArmRepulsionData& d,
   if (obstacles.size() > model.max_obstacles)
     throw Error("arm repulsion: more obstacles than the workspace was sized for");
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
-    d.obstacles[k] = geometry::shapeAt(obstacles[k], t);
+    // a static obstacle is where it was given (shapeAt would add 0 · t)
+    d.obstacles[k] = obstacles[k].velocity.isZero() ? obstacles[k].shape
+                                                    : geometry::shapeAt(obstacles[k], t);
     d.obstacle_bounds[k] = geometry::boundOf(d.obstacles[k]);
   }
 }
@@ -147,11 +183,11 @@ void armRepulsionTorque(const Chain& chain, const ArmRepulsionModel& model,
   d.closest_self_pair = {};
   d.self_clearance_exact = false;
 
+  InverseDiagonal inv_diag{};
+  inverseDiagonal(kin.llt, chain.dof, inv_diag);
   // The torque of one pair with gradient d.g, distance r, distance rate rdot.
   auto apply = [&](const RepulsionParams& law, double r, double rdot) {
-    d.Minv_g = d.g;
-    kin.llt.solveInPlace(d.Minv_g);
-    const double mass = pairMass(p, d.g.dot(d.Minv_g));
+    const double mass = pairMass(p, inverseMassQuadratic(kin.llt, inv_diag, d.g, d.Linv_g));
     const double f = fieldForce(law, r, rdot);
     d.tau.noalias() += (mass * f) * d.g;
     return std::pair<double, double>{f, mass};
@@ -197,7 +233,11 @@ void armRepulsionTorque(const Chain& chain, const ArmRepulsionModel& model,
     const double range = p.self.range;
     for (const ShapePair& sp : model.self_pairs) {
       const auto ia = static_cast<std::size_t>(sp.a), ib = static_cast<std::size_t>(sp.b);
-      if (!geometry::mayBeWithin(d.link_bounds[ia], d.link_bounds[ib], range)) continue;
+      const bool capsules = std::holds_alternative<geometry::Capsule>(d.posed[ia]) &&
+                            std::holds_alternative<geometry::Capsule>(d.posed[ib]);
+      if (capsules ? !spheresMayBeWithin(d.link_bounds[ia], d.link_bounds[ib], range)
+                   : !geometry::mayBeWithin(d.link_bounds[ia], d.link_bounds[ib], range))
+        continue;
       const auto res = geometry::signedDistance(d.posed[ia], d.posed[ib]);
       if (res.distance < d.self_clearance) {
         d.self_clearance = res.distance;
@@ -217,15 +257,17 @@ void armRepulsionTorque(const Chain& chain, const ArmRepulsionModel& model,
       d.closest_self_pair = {};
     }
   }
+  d.exact_stamp = d.pose_stamp;
+  d.exact_t = t;
+  d.exact_obstacles = no;
 }
 
-void armClearance(const ArmRepulsionModel& model, ArmRepulsionData& d,
-                  std::span<const geometry::MovingShape> obstacles, double t) {
+namespace {
+
+void clearObstacles(const ArmRepulsionModel& model, ArmRepulsionData& d,
+                    std::span<const geometry::MovingShape> obstacles, double t, std::size_t ns,
+                    std::size_t no) {
   poseObstacles(model, d, obstacles, t);
-  // Branch and bound on the bounding spheres: a pair whose bound distance (a lower bound of its
-  // distance) is not below the best exact distance so far cannot be the closest. The pair with
-  // the smallest bound distance is computed first, so that most pairs are skipped.
-  const std::size_t ns = d.posed.size(), no = obstacles.size();
   d.clearance = std::numeric_limits<double>::infinity();
   d.closest_shape = d.closest_obstacle = -1;
   auto tryPair = [&](std::size_t i, std::size_t k) {
@@ -251,10 +293,15 @@ void armClearance(const ArmRepulsionModel& model, ArmRepulsionData& d,
   for (std::size_t i = 0; i < ns; ++i)
     for (std::size_t k = 0; k < no; ++k)
       if ((i != li || k != lk) &&
-          geometry::boundDistance(d.link_bounds[i], d.obstacle_bounds[k]) < d.clearance)
+          geometry::boundDistance(d.link_bounds[i], d.obstacle_bounds[k]) < d.clearance &&
+          geometry::capsuleBoundDistance(d.link_bounds[i], d.obstacle_bounds[k]) <
+              d.clearance + geometry::kBoundSlack)
         tryPair(i, k);
   d.clearance_exact = true;
+}
 
+void clearSelf(const ArmRepulsionModel& model, ArmRepulsionData& d) {
+  double least = std::numeric_limits<double>::infinity();
   d.self_clearance = std::numeric_limits<double>::infinity();
   d.closest_self_pair = {};
   auto trySelf = [&](const ShapePair& sp) {
@@ -271,7 +318,6 @@ void armClearance(const ArmRepulsionModel& model, ArmRepulsionData& d,
                                    d.link_bounds[static_cast<std::size_t>(sp.b)]);
   };
   std::size_t first = 0;
-  least = std::numeric_limits<double>::infinity();
   for (std::size_t p = 0; p < model.self_pairs.size(); ++p)
     if (const double lb = selfBound(model.self_pairs[p]); lb < least) {
       least = lb;
@@ -282,6 +328,25 @@ void armClearance(const ArmRepulsionModel& model, ArmRepulsionData& d,
     if (p != first && selfBound(model.self_pairs[p]) < d.self_clearance)
       trySelf(model.self_pairs[p]);
   d.self_clearance_exact = true;
+}
+
+}  // namespace
+
+void armClearance(const ArmRepulsionModel& model, ArmRepulsionData& d,
+                  std::span<const geometry::MovingShape> obstacles, double t) {
+  // What armRepulsionTorque found exactly at this posture and time is the minimum already (every
+  // pair it skipped is farther than R, and the minimum it found is within R).
+  const bool same_step = d.exact_stamp == d.pose_stamp && d.exact_t == t &&
+                         d.exact_obstacles == obstacles.size();
+  const bool keep_obstacles = same_step && d.clearance_exact;
+  const bool keep_self = same_step && d.self_clearance_exact;
+  // Branch and bound on the bounding spheres: a pair whose bound distance (a lower bound of its
+  // distance) is not below the best exact distance so far cannot be the closest. The pair with
+  // the smallest bound distance is computed first, so that most pairs are skipped; the bounding
+  // capsules' distance is asked before an exact one.
+  const std::size_t ns = d.posed.size(), no = obstacles.size();
+  if (!keep_obstacles) clearObstacles(model, d, obstacles, t, ns, no);
+  if (!keep_self) clearSelf(model, d);
 }
 
 const std::string& closestLink(const Chain& chain, const ArmRepulsionData& d) {

@@ -114,8 +114,10 @@ TEST(ArmRepulsion, ZeroOutsideTheRangeAndAtItsEdge) {
   EXPECT_NEAR(d.clearance, 0.03, 1e-6);
   EXPECT_EQ(d.closest_shape, hand);
   EXPECT_EQ(closestLink(arm, d), "panda_hand");
-  ArmRepulsionData all = d;  // every pair exactly: the same answer
+  ArmRepulsionData all = d;  // every pair exactly (a new posing: nothing kept): the same answer
+  poseArm(arm, model, all, kin);
   armClearance(model, all, obs, 0.0);
+  EXPECT_EQ(all.exact_stamp + 1, all.pose_stamp);
   EXPECT_EQ(all.clearance, d.clearance);
   EXPECT_EQ(all.closest_shape, d.closest_shape);
   // the force at the edge of the range is zero with zero slope: f(R − h) = Ko h²
@@ -335,6 +337,7 @@ TEST(ArmRepulsion, ClearanceIsTheMinimumOverEveryPair) {
   ChainData kin = makeChainData(arm);
   std::mt19937_64 rng(17);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int kept_obstacles = 0, kept_self = 0;
   for (int trial = 0; trial < 40; ++trial) {
     ChainVec q(7);
     for (int i = 0; i < 7; ++i) {
@@ -371,7 +374,26 @@ TEST(ArmRepulsion, ClearanceIsTheMinimumOverEveryPair) {
     EXPECT_EQ(d.clearance, best) << trial;
     EXPECT_EQ(d.closest_shape, shape) << trial;
     EXPECT_EQ(d.self_clearance, self) << trial;
+    // After armRepulsionTorque at the same posture and time (R = 0.5 m in even trials, 1 mm in
+    // odd ones, so that some find their minimum within R and keep it, others do not): the same
+    // answers.
+    const double range = trial % 2 == 0 ? 0.5 : 0.001;
+    ArmRepulsionParams p;
+    p.obstacles = {true, 3000.0, range, 10.0};
+    p.self = {true, 3000.0, range, 10.0};
+    armRepulsionTorque(arm, model, p, d, kin, ChainVec::Zero(7), obs, 0.2);
+    kept_obstacles += d.clearance_exact ? 1 : 0;
+    kept_self += d.self_clearance_exact ? 1 : 0;
+    armClearance(model, d, obs, 0.2);
+    EXPECT_EQ(d.clearance, best) << trial;
+    EXPECT_EQ(d.closest_shape, shape) << trial;
+    EXPECT_EQ(d.self_clearance, self) << trial;
   }
+  // both cases occurred
+  EXPECT_GT(kept_obstacles, 0);
+  EXPECT_LT(kept_obstacles, 40);
+  EXPECT_GT(kept_self, 0);
+  EXPECT_LT(kept_self, 40);
 }
 
 TEST(ArmRepulsion, AllocatesNothing) {

@@ -34,6 +34,21 @@ TEST(BroadPhase, BoundIsALowerBoundOfTheDistance) {
     const Shape b = rnd.shape(static_cast<ShapeKind>((k / 4) % 5));
     const double d = signedDistance(a, b).distance;
     EXPECT_LE(boundDistance(boundOf(a), boundOf(b)), d + 1e-12) << "#" << k;
+    EXPECT_LE(capsuleBoundDistance(boundOf(a), boundOf(b)), d + 1e-12) << "#" << k;
+    EXPECT_LE(capsuleBoundDistance(boundOf(b), boundOf(a)), d + 1e-12) << "#" << k;
+  }
+}
+
+// The bounding capsule of a capsule is the capsule: its bound distance to a sphere or another
+// capsule is their exact distance (closed forms, distance.cpp), so the capsule test skips every
+// such pair beyond range.
+TEST(BroadPhase, CapsuleBoundOfACapsuleIsExact) {
+  ShapeSampler rnd(impnav::testsupport::testSeed() + 2);
+  for (int k = 0; k < 5000; ++k) {
+    const Shape a = rnd.shape(ShapeKind::capsule);
+    const Shape b = rnd.shape(k % 2 == 0 ? ShapeKind::capsule : ShapeKind::sphere);
+    const double d = signedDistance(a, b).distance;
+    EXPECT_NEAR(capsuleBoundDistance(boundOf(a), boundOf(b)), d, 1e-12) << "#" << k;
   }
 }
 
@@ -80,6 +95,8 @@ TEST(BroadPhase, NeverSkipsAPairWithinRange) {
       const Bound direct = boundOf(link_world[i]);
       EXPECT_LE((direct.center - world_bounds[i].center).norm(), 1e-12);
       EXPECT_NEAR(direct.radius, world_bounds[i].radius, 1e-12);
+      EXPECT_LE((direct.half - world_bounds[i].half).norm(), 1e-12);
+      EXPECT_NEAR(direct.core_radius, world_bounds[i].core_radius, 1e-12);
     }
   }
   // The broad phase does skip: most random pairs are far apart.

@@ -32,6 +32,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <span>
 #include <string>
@@ -103,7 +104,7 @@ struct ArmRepulsionData {
   std::vector<ArmContact> contacts;            // the first `contact_count` are valid
   std::size_t contact_count = 0;
   ChainJacobian Ja, Jb;                        // scratch (3 x n)
-  ChainVec g, Minv_g;                          // scratch (n)
+  ChainVec g, Linv_g;                          // scratch (n): g, L⁻¹ g (M = L Lᵀ)
   ChainVec tau;                                // the repulsion torque [N m] (n)
   // Clearances of the last step (only for a law that is enabled; else +infinity). Exact when a
   // pair was within R; else (exact = false) R itself, a lower bound (every pair is farther).
@@ -115,6 +116,13 @@ struct ArmRepulsionData {
   double self_clearance = std::numeric_limits<double>::infinity();  // over self_pairs [m]
   ShapePair closest_self_pair;
   bool self_clearance_exact = false;
+  // Which posture and time the exact clearances of the last armRepulsionTorque belong to:
+  // poseArm counts postures; armClearance keeps an exact answer of the same posture, time and
+  // number of obstacles instead of computing it again (pass it the same obstacles).
+  std::uint64_t pose_stamp = 0;
+  std::uint64_t exact_stamp = std::numeric_limits<std::uint64_t>::max();
+  double exact_t = std::numeric_limits<double>::quiet_NaN();
+  std::size_t exact_obstacles = 0;
 };
 
 ArmRepulsionData makeArmRepulsionData(const Chain& chain, const ArmRepulsionModel& model);
@@ -130,6 +138,8 @@ void armRepulsionTorque(const Chain& chain, const ArmRepulsionModel& model,
 
 // Every link–obstacle and self pair exactly, at the posture of the last armRepulsionTorque (or
 // poseArm): sets clearance, closest_shape/obstacle, self_clearance, closest_self_pair, exact.
+// A part that armRepulsionTorque already found exactly at this posture and time (its minimum is
+// within R, and every pair it skipped is farther) is kept as it is.
 void armClearance(const ArmRepulsionModel& model, ArmRepulsionData& data,
                   std::span<const geometry::MovingShape> obstacles, double t);
 

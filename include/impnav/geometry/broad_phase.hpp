@@ -1,11 +1,16 @@
 // Broad phase: bounding spheres, so that a link–obstacle pair farther apart than the repulsion
-// range costs one squared-distance comparison.
+// range costs one squared-distance comparison, and inside them bounding capsules, so that a pair
+// whose spheres overlap but whose long shapes do not come near (a forearm and a plate beside its
+// elbow) costs one segment–segment distance instead of an exact one.
 //
-// Every bounded shape lies inside its bounding sphere, so the distance between two bounding
-// spheres (or between a bounding sphere and a half-space, which is exact) is a lower bound of the
-// shapes' distance: a pair whose bound is beyond the range R is skipped, and a pair within R is
-// never skipped. Link bounds are computed once in the link frame (boundOf(LinkShape)) and moved
-// with the link each step (moved()); obstacle bounds from the obstacle's shape at time t.
+// Every bounded shape lies inside its bounding sphere and inside its bounding capsule (a segment
+// about the same centre, `half` each way, plus `core_radius`): capsule = itself; cylinder = its
+// axis plus its radius; box = its longest axis plus the half diagonal of its cross-section; sphere
+// = a zero segment). So the distance between two bounds (or between a bound and a half-space,
+// which is exact for a sphere or capsule) is a lower bound of the shapes' distance: a pair whose
+// bound is beyond the range R is skipped, and a pair within R is never skipped. Link bounds are
+// computed once in the link frame (boundOf(LinkShape)) and moved with the link each step
+// (moved()); obstacle bounds from the obstacle's shape at time t.
 #pragma once
 
 #include <cstddef>
@@ -22,6 +27,9 @@ struct Bound {
   double radius = 0.0;            // [m]; +infinity for a half-space
   bool half_space = false;        // the bound is the half-space itself
   Vec3 normal = Vec3::UnitZ();    // the half-space's unit normal (free side) [-]
+  Vec3 half = Vec3::Zero();       // the bounding capsule's segment: center ± half [m]
+  double core_radius = 0.0;       // the bounding capsule's radius [m]
+  bool segment = false;           // half != 0: the capsule test can be tighter than the sphere's
 };
 
 // The smallest sphere about the shape's centre that contains it (a half-space is its own bound).
@@ -33,6 +41,7 @@ inline Bound moved(const Bound& b, const RigidTransform& x) {
   Bound out = b;
   out.center = x.apply(b.center);
   if (b.half_space) out.normal = x.rotation * b.normal;
+  if (b.segment) out.half = x.rotation * b.half;
   return out;
 }
 
@@ -45,12 +54,27 @@ inline double boundDistance(const Bound& a, const Bound& b) {
   return (a.center - b.center).norm() - a.radius - b.radius;
 }
 
+// A lower bound of the distance of any two shapes inside the bounds from their bounding capsules
+// (either may be a sphere; −infinity for two half-spaces) [m]. At least as tight as
+// boundDistance for capsules, cylinders and elongated boxes; it costs a segment–segment distance.
+double capsuleBoundDistance(const Bound& a, const Bound& b);
+
+// Rounding guard of the capsule test [m]: the bound and the exact distance are computed by
+// different formulas, so a pair is skipped only when its bound exceeds the range by more than
+// rounding can explain.
+inline constexpr double kBoundSlack = 1e-12;
+
 // false only if the shapes in the bounds are certainly farther apart than range [m]. Costs a
-// squared norm and a comparison for two spheres (no square root).
+// squared norm and a comparison when the bounding spheres are apart (no square root); when they
+// overlap and a bound is elongated, also the capsule test (capsuleBoundDistance).
 inline bool mayBeWithin(const Bound& a, const Bound& b, double range) {
-  if (a.half_space || b.half_space) return boundDistance(a, b) <= range;
+  if (a.half_space || b.half_space) {
+    if (boundDistance(a, b) > range) return false;
+    return !(a.segment || b.segment) || capsuleBoundDistance(a, b) <= range + kBoundSlack;
+  }
   const double reach = range + a.radius + b.radius;
-  return reach >= 0.0 && (a.center - b.center).squaredNorm() <= reach * reach;
+  if (!(reach >= 0.0 && (a.center - b.center).squaredNorm() <= reach * reach)) return false;
+  return !(a.segment || b.segment) || capsuleBoundDistance(a, b) <= range + kBoundSlack;
 }
 
 struct CandidatePair {
