@@ -162,7 +162,10 @@ bool segmentBoxApart(const Vec3& p0, const Vec3& p1, const Box& box, DistanceRes
     const Vec3 x = q0 + t * d;
     return (x.cwiseAbs() - h).cwiseMax(0.0).squaredNorm();
   };
-  double best_t = 0.0, best = f(0.0);
+  // f is convex: walking the pieces in order of t, the first piece whose own minimizer lies
+  // before its right end holds the global minimum (f does not decrease after it), so the walk
+  // stops there; a flat piece (no active coordinate moves) has its minimum at its left end.
+  double best_t = 1.0;
   for (int k = 0; k + 1 < n; ++k) {
     const double ta = cuts[k], tb = cuts[k + 1];
     if (!(tb > ta)) continue;
@@ -175,14 +178,12 @@ bool segmentBoxApart(const Vec3& p0, const Vec3& p1, const Box& box, DistanceRes
       den += d[i] * d[i];
     }
     const double t = den > 0.0 ? std::clamp(num / den, ta, tb) : ta;
-    for (const double cand : {t, tb}) {
-      const double v = f(cand);
-      if (v < best) {
-        best = v;
-        best_t = cand;
-      }
+    if (t < tb) {
+      best_t = t;
+      break;
     }
   }
+  const double best = f(best_t);
   if (!(best > 0.0)) return false;
   const Vec3 x = q0 + best_t * d;
   const Vec3 clamped = x.cwiseMax(-h).cwiseMin(h);
