@@ -7,6 +7,7 @@
 
 #include "impnav/core/error.hpp"
 #include "impnav/model/chain_kinematics.hpp"
+#include "impnav/model/chain_loader.hpp"
 #include "impnav/sim/chain_simulate.hpp"
 
 namespace impnav::bench {
@@ -72,6 +73,7 @@ ChainScenario plainScenario(const BenchArm& arm, const BenchProblem& pb, const R
   ChainScenario sc;
   sc.name = std::string(arm.name) + "_" + toString(pb.family) + "_" + std::to_string(pb.index);
   sc.robot = arm.name;
+  sc.robot_file = bundledArmFile(arm.name).string();  // the run's pictures draw the arm from it
   sc.chain = arm.chain;
   sc.joint_stops = false;
   sc.home = arm.home;
