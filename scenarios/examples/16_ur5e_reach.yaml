@@ -15,4 +15,8 @@ controller:
   damping: 6.0
 simulation:
   dt: 0.002
-  duration: 5.0
+  # 10 s, not 5: the forearm and wrist 3 come within 1.9 cm while the arm tracks, the
+  # self-collision law (R = 3 cm, on by default) holds them apart and the tool reaches the moving
+  # target at 4.97 s (2.39 s without it). 5 s ended mid-approach (final error 1.96 mm against the
+  # 2 mm tolerance); by 10 s the tracking has settled (final error < 1e-7 m). docs/whole-arm.md.
+  duration: 10.0
