@@ -218,6 +218,9 @@ nlohmann::ordered_json summaryJson(const ChainScenario& sc, const RunMetrics& m)
     ctrl["orientation"] = nullptr;
   ctrl["compensation"] = {{"coriolis", c.coriolis}, {"gravity", c.gravity}};
   if (sc.hasShapes()) ctrl["self_collision"] = lawJson(sc.repulsion.self);
+  if (sc.navigation.enabled)  // (absent when off, as before the key existed for these arms)
+    ctrl["navigation"] = {{"gain", sc.navigation.gain}, {"trap_speed", sc.navigation.trap_speed},
+                          {"trap_time", sc.navigation.trap_time}};
   j["controller"] = ctrl;
   j["simulation"] = simulationJson(sc.dt, sc.duration, sc.integrator, sc.record_every);
   j["tolerance"] = sc.tolerance;

@@ -111,11 +111,11 @@ LoadedArm loadArm(const Reader& r, const Map& robot, const std::string& origin) 
 void parseChainController(const Reader& r, const Map& c, const Chain& chain,
                           const std::string& robot, ChainScenario& s) {
   ChainImpedanceParams& p = s.controller;
-  for (std::string_view key : {"navigation", "saturation", "singularity"})
+  for (std::string_view key : {"saturation", "singularity"})
     if (auto v = c.get(key))
       r.fail(*v, fmt::format("not available for arms from files yet (the chain impedance "
                              "controller has stiffness, damping, joint_limit_damping, nullspace, "
-                             "orientation, compensation, repulsion, self_collision)"));
+                             "orientation, compensation, repulsion, self_collision, navigation)"));
   // Whole-arm repulsion: the thesis' keys and meanings, on every link's collision shapes.
   const bool shapes = !chain.shapes.empty();
   auto noShapes = [&](const Value& v) {
@@ -132,6 +132,15 @@ void parseChainController(const Reader& r, const Map& c, const Chain& chain,
     law.damping = 0.0;
     if (auto x = m.get("damping")) law.damping = r.number(*x, Domain::nonnegative);
     if (!shapes) noShapes(*v);
+  }
+  // Trap escape (control/arm_navigation.hpp): the thesis arms' keys; it acts inside the range of
+  // the obstacle repulsion, so it needs it.
+  if (auto v = c.get("navigation")) {
+    s.navigation = parseNavigation(r, *v);
+    if (!shapes) noShapes(*v);
+    if (!c.get("repulsion"))
+      r.fail(*v, "needs controller.repulsion: a trap is an equilibrium inside an obstacle's "
+                 "range of repulsion");
   }
   RepulsionParams& self = s.repulsion.self;
   if (auto v = c.get("self_collision")) {

@@ -3,6 +3,16 @@
 
 namespace impnav::scenario_io {
 
+NavigationParams parseNavigation(const Reader& r, const Value& v) {
+  const Map m(r, v, {"gain", "trap_speed", "trap_time"});
+  NavigationParams n;
+  n.enabled = true;
+  n.gain = r.number(m.require("gain", "a number > 0 (Kc / Ks)"), Domain::positive);
+  if (auto x = m.get("trap_speed")) n.trap_speed = r.number(*x, Domain::positive);
+  if (auto x = m.get("trap_time")) n.trap_time = r.number(*x, Domain::positive);
+  return n;
+}
+
 ControllerParams parseController(const Reader& r, const Map& c) {
   ControllerParams p;
   if (auto v = c.get("type"))
@@ -24,13 +34,7 @@ ControllerParams parseController(const Reader& r, const Map& c) {
     if (auto x = m.get("damping")) p.repulsion.damping = r.number(*x, Domain::nonnegative);
   }
 
-  if (auto v = c.get("navigation")) {
-    const Map m(r, *v, {"gain", "trap_speed", "trap_time"});
-    p.navigation.enabled = true;
-    p.navigation.gain = r.number(m.require("gain", "a number > 0 (Kc / Ks)"), Domain::positive);
-    if (auto x = m.get("trap_speed")) p.navigation.trap_speed = r.number(*x, Domain::positive);
-    if (auto x = m.get("trap_time")) p.navigation.trap_time = r.number(*x, Domain::positive);
-  }
+  if (auto v = c.get("navigation")) p.navigation = parseNavigation(r, *v);
 
   if (auto v = c.get("compensation")) {
     const Map m(r, *v, {"inertia", "coriolis", "gravity", "friction"});

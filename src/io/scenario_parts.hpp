@@ -107,6 +107,8 @@ void checkScene(const Reader& r, const Model<N>& model, const Scenario<N>& s, co
 
 // `controller`.
 ControllerParams parseController(const Reader& r, const Map& c);
+// `controller.navigation {gain, trap_speed, trap_time}` (the thesis arms' and the chains').
+NavigationParams parseNavigation(const Reader& r, const Value& v);
 
 // `name` (default: the file's stem, which must be a safe folder name) and `description`.
 void parseNaming(const Reader& r, const Map& top, const std::string& origin, std::string& name,

@@ -59,6 +59,25 @@ bool applyStops(const Chain& chain, ChainVec& q, ChainVec& qd) {
   return stopped;
 }
 
+// Trap detection and escape (control/arm_navigation.hpp), after the impedance and the repulsion
+// of this state: in a tool episode the impedance is evaluated again with the tool's navigation
+// force given as a target at rest, x + F_s / K (so its position force is F_s − B ẋ; the
+// orientation part, the null space and the joint-limit dampers are unchanged); in a link episode
+// the link force's torque is in loop.navigation.tau (added to the command by the caller).
+void navigationStep(const ChainScenario& sc, ChainLoop& l, double t) {
+  const ChainImpedanceData& c = l.control;
+  ArmNavigationState& nav = l.navigation;
+  armNavigationStep(*sc.chain, l.nav_params, nav, c.model, l.arm_data, l.obstacles.size(), l.qd,
+                    c.x, c.xdot, l.target.position, c.singular || c.limits_active, sc.dt);
+  if (nav.nav.mode != ControlMode::navigation || nav.kind != ArmTrap::tool) return;
+  const Vec3 x = c.x;
+  l.target.position = x + nav.tool_force / sc.controller.stiffness;
+  l.target.velocity.setZero();
+  l.target.acceleration.setZero();
+  chainImpedanceTorque(*sc.chain, sc.controller, l.control, l.q, l.qd, l.target);
+  l.target.position = sc.target.positionAt(t);  // the record keeps the real target
+}
+
 }  // namespace
 
 ChainLoop makeChainLoop(const ChainScenario& sc) {
@@ -81,6 +100,14 @@ ChainLoop makeChainLoop(const ChainScenario& sc) {
     l.repel = (sc.repulsion.obstacles.enabled && !l.obstacles.empty()) ||
               (sc.repulsion.self.enabled && !l.arm.self_pairs.empty());
   }
+  l.detect_traps = l.whole_arm && sc.repulsion.obstacles.enabled && !l.obstacles.empty();
+  l.navigation = makeArmNavigationState(chain, l.obstacles.size());
+  l.nav_params.law = sc.navigation;
+  l.nav_params.range = sc.repulsion.obstacles.range;
+  l.nav_params.tolerance = sc.tolerance;
+  l.nav_params.stiffness = sc.controller.stiffness;
+  l.nav_params.singular_threshold = sc.repulsion.singular_threshold;
+  l.nav_params.max_damping2 = sc.repulsion.max_damping2;
   if (sc.target_orientation)
     l.target.orientation = ChainOrientationTarget{sc.target_orientation->normalized().toRotationMatrix(),
                                                   Vec3::Zero(), Vec3::Zero()};
@@ -104,10 +131,12 @@ void chainControl(const ChainScenario& sc, ChainLoop& l, double t, ChainStepReco
       poseArm(chain, l.arm, l.arm_data, c.model);
     armClearance(l.arm, l.arm_data, l.obstacles, t);
   }
+  if (l.detect_traps) navigationStep(sc, l, t);
 
   std::uint32_t flags = 0;
   l.commanded = c.tau_task + c.tau_null + c.tau_limits;  // before the controller's clip
   if (l.repel) l.commanded += l.arm_data.tau;
+  if (l.detect_traps) l.commanded += l.navigation.tau;  // a link episode's force (else 0)
   if (!l.commanded.allFinite() || !c.tau.allFinite()) {
     flags |= kFlagClamped;
     l.commanded.setZero();
@@ -128,7 +157,8 @@ void chainControl(const ChainScenario& sc, ChainLoop& l, double t, ChainStepReco
   out.q = l.q;
   out.qd = l.qd;
   out.tau = l.tau;
-  out.mode = ControlMode::impedance;
+  out.mode = l.navigation.nav.mode;
+  if (l.navigation.trap_now) flags |= kFlagTrap;
   out.has_obstacles = !sc.obstacles.empty();
   out.clearance = 0.0;
   out.sensed.setZero();
@@ -265,6 +295,7 @@ RunMetrics simulate(const ChainScenario& sc, ChainTrajectorySink& sink, const Si
       m.error = RunError{k, t, "the controller's torque is not finite (gains too large?)"};
     }
     if (rec.flags & kFlagSaturated) m.torque_limit_exceeded = true;
+    if (rec.mode == ControlMode::navigation && k < n_steps && !clamped) m.navigation_time += sc.dt;
     for (int i = 0; i < n; ++i) {
       const auto u = static_cast<std::size_t>(i);
       m.max_commanded_torque[u] = std::max(m.max_commanded_torque[u], std::abs(loop.commanded[i]));
@@ -307,6 +338,7 @@ RunMetrics simulate(const ChainScenario& sc, ChainTrajectorySink& sink, const Si
     }
   }
   path.finish(m);
+  m.trap_detected = loop.navigation.nav.trap_detected;
   m.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (progress && !m.stopped) progress(1.0);

@@ -109,6 +109,21 @@ TEST(ScenarioChainShapes, RepulsionAndSelfCollisionKeys) {
   EXPECT_EQ(s.repulsion.obstacles.damping, 0.0);
 }
 
+TEST(ScenarioChainShapes, NavigationKeys) {
+  // absent: off (traps are still detected with the defaults)
+  ChainScenario s = chainOf(std::string(kPanda) + "controller: {repulsion: {gain: 3000, range: 0.05}}\n");
+  EXPECT_FALSE(s.navigation.enabled);
+  EXPECT_EQ(s.navigation.trap_speed, NavigationParams{}.trap_speed);
+  EXPECT_EQ(s.navigation.trap_time, NavigationParams{}.trap_time);
+  s = chainOf(std::string(kPanda) +
+              "controller: {repulsion: {gain: 3000, range: 0.05},\n"
+              "             navigation: {gain: 1.5, trap_speed: 0.01, trap_time: 1.5}}\n");
+  EXPECT_TRUE(s.navigation.enabled);
+  EXPECT_EQ(s.navigation.gain, 1.5);
+  EXPECT_EQ(s.navigation.trap_speed, 0.01);
+  EXPECT_EQ(s.navigation.trap_time, 1.5);
+}
+
 // A sphere around the posed capsule of `link` at the ready posture (its centre on the capsule's
 // axis): the start penetrates it.
 std::string sphereOnLink(const std::string& link) {

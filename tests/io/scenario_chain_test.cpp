@@ -220,7 +220,13 @@ TEST(ScenarioChain, BadController) {
   const std::string p = std::string(kPanda) + kTarget;
   expectError(p + "controller: {repulsion: {range: 0.1}}\n", "controller.repulsion.gain",
               "missing");
-  expectError(p + "controller: {navigation: {gain: 1}}\n", "controller.navigation", "not available");
+  expectError(p + "controller: {navigation: {gain: 1}}\n", "controller.navigation",
+              "needs controller.repulsion");
+  expectError(p + "controller: {repulsion: {gain: 3000, range: 0.05}, navigation: {}}\n",
+              "controller.navigation.gain", "missing");
+  expectError(p + "controller: {repulsion: {gain: 3000, range: 0.05}, navigation: {gain: 1, "
+                  "trap_time: 0}}\n",
+              "controller.navigation.trap_time", "> 0");
   expectError(p + "controller: {saturation: rescale}\n", "controller.saturation", "not available");
   expectError(p + "controller: {type: joint_pd}\n", "controller.type", "impedance controller only");
   expectError(p + "controller: {compensation: {inertia: 2}}\n", "controller.compensation.inertia",

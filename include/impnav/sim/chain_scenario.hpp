@@ -14,6 +14,7 @@
 
 #include "impnav/control/arm_repulsion.hpp"
 #include "impnav/control/chain_impedance.hpp"
+#include "impnav/control/params.hpp"
 #include "impnav/control/target.hpp"
 #include "impnav/core/types.hpp"
 #include "impnav/geometry/shapes.hpp"
@@ -81,6 +82,11 @@ struct ChainScenario {
   //   repulsion.self = `controller.self_collision` (true | false | {gain, range, damping}; on by
   //   default for an arm with collision geometry, with the defaults below).
   ArmRepulsionParams repulsion = defaultArmRepulsion();
+  // `controller.navigation {gain, trap_speed, trap_time}` (control/arm_navigation.hpp,
+  // docs/trap-escape.md): trap escape for the whole arm (enabled when the key is given; it needs
+  // controller.repulsion). Traps are detected (trap_detected) with the default trap_speed and
+  // trap_time whenever the obstacle repulsion acts, as for the thesis arms.
+  NavigationParams navigation;
 
   static ArmRepulsionParams defaultArmRepulsion() {
     ArmRepulsionParams p;

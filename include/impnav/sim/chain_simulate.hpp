@@ -19,6 +19,7 @@
 #include <string_view>
 #include <vector>
 
+#include "impnav/control/arm_navigation.hpp"
 #include "impnav/control/arm_repulsion.hpp"
 #include "impnav/control/chain_impedance.hpp"
 #include "impnav/control/navigation.hpp"
@@ -79,6 +80,10 @@ struct ChainLoop {
   std::vector<geometry::MovingShape> obstacles; // the scenario's obstacles, in order
   ArmRepulsionModel arm;                        // shapes, bounds, self pairs
   ArmRepulsionData arm_data;                    // the step's poses, contacts, torque
+  // Trap detection and escape (control/arm_navigation.hpp): with the obstacle repulsion on.
+  bool detect_traps = false;                    // obstacles and their repulsion
+  ArmNavigationParams nav_params;               // the scenario's navigation, R, tolerance, K
+  ArmNavigationState navigation;                // the episode's state and the step's force
 };
 
 ChainLoop makeChainLoop(const ChainScenario& scenario);

@@ -1,0 +1,270 @@
+#include "impnav/control/arm_navigation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "impnav/geometry/distance.hpp"
+#include "impnav/model/chain_kinematics.hpp"
+
+namespace impnav {
+namespace {
+
+// The closest link–obstacle contact within range R (self pairs left out), with obstacle `only`
+// (−1: any). Returns its index into arm.contacts, or −1.
+int closestContact(const ArmRepulsionData& arm, double range, int only) {
+  int best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t c = 0; c < arm.contact_count; ++c) {
+    const ArmContact& k = arm.contacts[c];
+    if (k.self || !(k.distance < range)) continue;
+    if (only >= 0 && k.other != only) continue;
+    if (k.distance < best_d) {
+      best_d = k.distance;
+      best = static_cast<int>(c);
+    }
+  }
+  return best;
+}
+
+// The mass of the coordinate along g (arm_repulsion.hpp's m = 1/(gᵀ M⁻¹ g + λ²), its damping
+// λ² = λmax² (1 − (a/ε)²) below ε).
+double directionMass(const ArmNavigationParams& p, double a) {
+  a = std::max(a, 0.0);
+  double lambda2 = 0.0;
+  if (a < p.singular_threshold) {
+    const double s = a / p.singular_threshold;
+    lambda2 = p.max_damping2 * (1.0 - s * s);
+  }
+  const double den = a + lambda2;
+  return den > 0.0 ? 1.0 / den : 0.0;
+}
+
+// How far the shape reaches beyond the point p along the unit direction t: max over its points y
+// of t · (y − p) [m] (its support function; from the distance to the half-space beyond a far
+// plane across t).
+}  // namespace
+
+double extentAlong(const geometry::Shape& shape, const Vec3& p, const Vec3& t) {
+  constexpr double kFar = 100.0;  // [m], beyond any workspace
+  const geometry::HalfSpace beyond{p + kFar * t, -t};  // the solid {y : t · y >= t · p + kFar}
+  return kFar - geometry::signedDistance(shape, beyond).distance;
+}
+
+namespace {
+
+void endEpisode(ArmNavigationState& s) {
+  s.nav.mode = ControlMode::impedance;
+  s.nav.slow_time = 0.0;
+  s.last_obstacle = s.obstacle;
+  s.last_axis = s.nav.axis;
+  s.kind = ArmTrap::none;
+  s.shape = -1;
+}
+
+}  // namespace
+
+double extentAlong(std::span<const geometry::Shape> obstacles, std::span<const int> which,
+                   const Vec3& p, const Vec3& t) {
+  double e = -std::numeric_limits<double>::infinity();
+  for (int k : which) e = std::max(e, extentAlong(obstacles[static_cast<std::size_t>(k)], p, t));
+  return e;
+}
+
+Vec3 episodeAxis(std::span<const geometry::Shape> obstacles, std::span<const int> which,
+                 const Vec3& p, const Vec3& outward, const Vec3& to_target) {
+  // k = 0: the thesis' tangent (V2's part along the surface; navigationAxis' rule when V2 is
+  // straight behind); then every 45° round the normal
+  NavigationState<3> first;
+  first.axis = navigationAxis<3>(outward, to_target);
+  const Vec3 t0 = navigationDirection<3>(outward, first);
+  const Vec3 t90 = outward.cross(t0).normalized();
+  double best = std::numeric_limits<double>::infinity();
+  Vec3 best_t = t0;
+  for (int k = 0; k < 8; ++k) {
+    const double a = k * (3.14159265358979323846 / 4.0);
+    const Vec3 t = std::cos(a) * t0 + std::sin(a) * t90;
+    const double e = extentAlong(obstacles, which, p, t);
+    if (e < best - 1e-3) {  // shorter by more than a millimetre: ties keep the earlier k
+      best = e;
+      best_t = t;
+    }
+  }
+  return best_t.cross(outward).normalized();  // N0 with V1 × N0 = t
+}
+
+const char* toString(ArmTrap kind) {
+  switch (kind) {
+    case ArmTrap::none: return "none";
+    case ArmTrap::tool: return "tool";
+    case ArmTrap::link: return "link";
+  }
+  return "?";
+}
+
+SurfacePoint surfacePoint(const geometry::Shape& obstacle, const Vec3& x) {
+  const geometry::DistanceResult r = geometry::signedDistance(geometry::Sphere{x, 0.0}, obstacle);
+  // normal: from x toward the obstacle, so the outward direction is its opposite
+  return {r.distance, r.point_b, -r.normal};
+}
+
+bool segmentBlocked(const geometry::Shape& obstacle, const Vec3& a, const Vec3& b) {
+  return geometry::signedDistance(geometry::Capsule{a, b, 0.0}, obstacle).distance <= 0.0;
+}
+
+int blockingObstacle(std::span<const geometry::Shape> obstacles, const Vec3& a, const Vec3& b) {
+  int best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    if (!segmentBlocked(obstacles[k], a, b)) continue;
+    const double d = surfacePoint(obstacles[k], a).distance;
+    if (d < best_d) {
+      best_d = d;
+      best = static_cast<int>(k);
+    }
+  }
+  return best;
+}
+
+ArmNavigationState makeArmNavigationState(const Chain& chain, std::size_t max_obstacles) {
+  ArmNavigationState s;
+  s.cluster.assign(std::max<std::size_t>(max_obstacles, 1), -1);
+  const int n = chain.dof;
+  s.tau = ChainVec::Zero(n);
+  s.g = ChainVec::Zero(n);
+  s.Minv_g = ChainVec::Zero(n);
+  s.J = ChainJacobian::Zero(3, n);
+  return s;
+}
+
+void armNavigationStep(const Chain& chain, const ArmNavigationParams& p, ArmNavigationState& s,
+                       const ChainData& kin, const ArmRepulsionData& arm,
+                       std::size_t obstacle_count, const ChainVec& qd, const Vec3& x,
+                       const Vec3& xdot, const Vec3& xd, bool arm_limited, double dt) {
+  NavigationState<3>& nav = s.nav;
+  s.trap_now = false;
+  s.tool_force.setZero();
+  s.tau.setZero();
+  const std::span<const geometry::Shape> obstacles(arm.obstacles.data(),
+                                                   std::min(obstacle_count, arm.obstacles.size()));
+  const double slow2 = p.law.trap_speed * p.law.trap_speed;
+  const bool away = (xd - x).squaredNorm() > p.tolerance * p.tolerance;
+
+  if (nav.mode != ControlMode::navigation) {
+    const int near = closestContact(arm, p.range, -1);
+    const bool candidate = near >= 0 && away && xdot.squaredNorm() < slow2;
+    nav.slow_time = candidate ? nav.slow_time + dt : 0.0;
+    if (nav.slow_time < p.law.trap_time) return;
+    // A trap: of the tool when its line of sight is blocked, else of a link.
+    nav.trap_detected = true;
+    s.trap_now = true;
+    const int blocker = blockingObstacle(obstacles, x, xd);
+    s.last_trap = blocker >= 0 ? ArmTrap::tool : ArmTrap::link;
+    if (!p.law.enabled || nav.episodes >= p.max_episodes) {
+      nav.slow_time = -1e300;  // report each trap once while it lasts
+      return;
+    }
+    s.kind = s.last_trap;
+    s.obstacle = blocker >= 0 ? blocker : arm.contacts[static_cast<std::size_t>(near)].other;
+    const geometry::Shape& ob = obstacles[static_cast<std::size_t>(s.obstacle)];
+    Vec3 v1, p0;
+    if (s.kind == ArmTrap::tool) {
+      const SurfacePoint sp = surfacePoint(ob, x);
+      v1 = sp.outward;
+      p0 = sp.point;
+    } else {
+      const ArmContact& c = arm.contacts[static_cast<std::size_t>(near)];
+      v1 = -c.normal;
+      p0 = c.point + c.distance * c.normal;  // the holder's point
+    }
+    // the obstacles that hold the arm (a link within R) and the blocker: the way round them
+    std::size_t m = 0;
+    s.cluster[m++] = s.obstacle;
+    for (std::size_t c = 0; c < arm.contact_count && m < s.cluster.size(); ++c) {
+      const ArmContact& k = arm.contacts[c];
+      if (k.self || !(k.distance < p.range)) continue;
+      if (std::find(s.cluster.begin(), s.cluster.begin() + static_cast<std::ptrdiff_t>(m), k.other) ==
+          s.cluster.begin() + static_cast<std::ptrdiff_t>(m))
+        s.cluster[m++] = k.other;
+    }
+    nav.axis = s.obstacle == s.last_obstacle
+                   ? s.last_axis
+                   : episodeAxis(obstacles, std::span<const int>(s.cluster.data(), m), p0, v1, xd - x);
+    nav.mode = ControlMode::navigation;
+    nav.slow_time = 0.0;
+    s.reversals = 0;
+    s.was_limited = arm_limited;
+    ++nav.episodes;
+  }
+
+  // Navigating: the episode's point and its outward normal, the end test, the stall test.
+  Vec3 v1;
+  double gap = 0.0;  // tool episodes: the tool's distance to the obstacle it follows [m] (0 while
+                     // a link is within R of it)
+  double speed2 = 0.0;
+  int held = -1;
+  if (s.kind == ArmTrap::tool) {
+    if (!away || blockingObstacle(obstacles, x, xd) < 0) return endEpisode(s);
+    // the closest obstacle to the tool, as the thesis' SNS (with several, the fixed axis makes
+    // their tangents alternate along the seams)
+    SurfacePoint sp;
+    sp.distance = std::numeric_limits<double>::infinity();
+    int closest = -1;
+    for (std::size_t k = 0; k < obstacles.size(); ++k) {
+      const SurfacePoint q = surfacePoint(obstacles[k], x);
+      if (q.distance < sp.distance) {
+        sp = q;
+        closest = static_cast<int>(k);
+      }
+    }
+    v1 = sp.outward;
+    // the pull back toward the range acts only while no link is within it (a hand wider than the
+    // tool point is nearer the shape than the point: the arm's clearance is what must stay >= R)
+    gap = closestContact(arm, p.range, closest) >= 0 ? 0.0 : sp.distance;
+    speed2 = xdot.squaredNorm();
+  } else {
+    held = closestContact(arm, p.range, s.obstacle);
+    if (!away || held < 0) return endEpisode(s);
+    const ArmContact& c = arm.contacts[static_cast<std::size_t>(held)];
+    s.shape = c.shape;
+    v1 = -c.normal;
+    chainPointJacobian(chain, kin, chain.shapes[static_cast<std::size_t>(c.shape)].body, c.point,
+                       s.J);
+    speed2 = (s.J * qd).squaredNorm();
+  }
+  nav.slow_time = speed2 < slow2 ? nav.slow_time + dt : 0.0;
+  // The arm reaching a singularity or a joint limit on this tangent is a stall too (the way is
+  // not feasible for it), at once: on the step it gets there.
+  const bool limited_now = arm_limited && !s.was_limited;
+  s.was_limited = arm_limited;
+  if (nav.slow_time >= p.law.trap_time || limited_now) {
+    // Stalled: the other sense; then the tangent across (the axis turned a right angle about
+    // V1: over instead of round); then its other sense; then the episode ends.
+    if (s.reversals >= 3) return endEpisode(s);
+    if (s.reversals == 1) {
+      const Vec3 across = v1.cross(nav.axis);
+      if (across.norm() < 1e-9) return endEpisode(s);
+      nav.axis = across.normalized();
+    } else {
+      nav.axis = -nav.axis;
+    }
+    nav.slow_time = 0.0;
+    ++s.reversals;
+  }
+
+  const Vec3 dir = navigationDirection<3>(v1, nav);
+  if (s.kind == ArmTrap::tool) {
+    // the tangent, and beyond the range R the impedance's stiffness back toward the distance R
+    // (a wall follower at the edge of the repulsion: the tool neither drifts off nor digs in)
+    s.tool_force = p.law.gain * dir - p.stiffness * std::max(0.0, gap - p.range) * v1;
+    return;
+  }
+  // The link's tangential force at its closest point, decoupled along its direction.
+  s.g.noalias() = s.J.transpose() * dir;
+  s.Minv_g = s.g;
+  kin.llt.solveInPlace(s.Minv_g);
+  const double mass = directionMass(p, s.g.dot(s.Minv_g));
+  s.tau = (mass * p.law.gain) * s.g;
+}
+
+}  // namespace impnav

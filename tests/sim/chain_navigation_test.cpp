@@ -1,0 +1,211 @@
+// Trap detection and escape on the chain path (src/sim/chain_simulate.cpp's navigation block,
+// control/arm_navigation.hpp), judged on the recorded joints by the independent FCL checker
+// (tests/support/fcl_arm_checker.hpp):
+//   - a tool trap (the thesis elbow arm as robots/elbow3.urdf before a bin open toward it):
+//     trapped without the escape; with it the tool goes round, reaches, and no link ever
+//     penetrates (FCL on every recorded posture);
+//   - a trap of a link only (the elbow held by a bar while the tool's way is free) is detected,
+//     and escaped without touching;
+//   - a trap that opens while the arm waits (a moving box);
+//   - steps in navigation allocate nothing.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <memory>
+
+#include "impnav/control/flags.hpp"
+#include "impnav/geometry/distance.hpp"
+#include "impnav/model/chain_inverse_kinematics.hpp"
+#include "impnav/model/chain_kinematics.hpp"
+#include "impnav/model/chain_loader.hpp"
+#include "impnav/sim/chain_simulate.hpp"
+#include "support/alloc_counter.hpp"
+#include "support/fcl_arm_checker.hpp"
+
+namespace impnav {
+namespace {
+
+const std::filesystem::path kElbow3 = std::filesystem::path(IMPNAV_SOURCE_DIR) / "robots/elbow3.urdf";
+
+std::shared_ptr<const Chain> elbow3() {
+  static const auto c = std::make_shared<const Chain>(loadChainFile(kElbow3));
+  return c;
+}
+
+
+// The thesis' SNS scene (fig4_5_5: K = B = 4, R = 0.05, Ko = 5000, Bo = 10, Ks = 1, Euler at
+// 4 ms) on the elbow arm from its file, start and target 0.25 m either side of the obstacle.
+ChainScenario elbow3Scene(const std::vector<geometry::Shape>& obstacles, bool escape,
+                          const Vec3& start = Vec3(0.40, 0.25, 0.25),
+                          const Vec3& target = Vec3(0.40, -0.25, 0.25)) {
+  ChainScenario s;
+  s.name = "elbow3_trap";
+  s.robot = "elbow3";
+  s.chain = elbow3();
+  s.home = ChainVec(3);
+  s.home << 0.5, 0.6, -1.2;
+  const ChainIkResult ik = chainInverseKinematics(*s.chain, start, s.home);
+  EXPECT_TRUE(ik.converged);
+  s.start_q = ik.q;
+  s.start_x = start;
+  s.target.position = target;
+  for (std::size_t k = 0; k < obstacles.size(); ++k)
+    s.obstacles.push_back(chainObstacle(obstacles[k], static_cast<int>(k)));
+  s.repulsion.obstacles = {true, 5000.0, 0.05, 10.0};
+  s.repulsion.self.enabled = true;
+  s.navigation.enabled = escape;
+  s.navigation.gain = 1.0;
+  s.dt = 0.004;
+  s.duration = 20.0;
+  s.tolerance = 0.002;
+  return s;
+}
+
+struct Judged {
+  ChainSimResult run;
+  double fcl_min = 1e9;       // link–obstacle, over the recorded rows [m]
+  double fcl_self = 1e9;
+  int navigation_rows = 0;
+  int trap_rows = 0;
+};
+
+Judged runAndJudge(const ChainScenario& s) {
+  Judged j;
+  j.run = simulate(s);
+  const std::vector<geometry::MovingShape> obstacles = movingShapes(s.obstacles);
+  testsupport::FclArmChecker checker(*s.chain, obstacles);
+  for (const ChainStepRecord& r : j.run.records) {
+    const testsupport::ArmStepClearance c = checker.check(r.q, r.t);
+    j.fcl_min = std::min(j.fcl_min, c.obstacles);
+    j.fcl_self = std::min(j.fcl_self, c.self);
+    j.navigation_rows += r.mode == ControlMode::navigation;
+    j.trap_rows += (r.flags & kFlagTrap) != 0;
+  }
+  return j;
+}
+
+// A bin (three walls 2 cm thick, 20 cm high) open toward the start, its back wall across the
+// line start → target: a concave trap (a box face or edge alone is not one for this arm: the
+// whole-arm repulsion on the forearm turns it aside).
+std::vector<geometry::Shape> bin() {
+  return {geometry::Box{Vec3(0.40, -0.01, 0.25), Vec3(0.24, 0.02, 0.2), Mat3::Identity()},
+          geometry::Box{Vec3(0.29, 0.06, 0.25), Vec3(0.02, 0.14, 0.2), Mat3::Identity()},
+          geometry::Box{Vec3(0.51, 0.06, 0.25), Vec3(0.02, 0.14, 0.2), Mat3::Identity()}};
+}
+
+// The elbow arm swings its tool sideways; a vertical bar stands where the elbow passes (at the
+// elbow's distance from the base axis, from 12 cm below to 12 cm above it), 12 cm from the
+// tool's straight path: only the arm is held, not the tool.
+ChainScenario elbowBarScene(bool escape) {
+  const Vec3 start(0.30, 0.30, 0.30), target(0.30, -0.30, 0.30);
+  ChainScenario s = elbow3Scene({}, escape, start, target);
+  ChainData kin = makeChainData(*s.chain);
+  chainKinematics(*s.chain, kin, s.start_q);
+  const Vec3 elbow = kin.p[2];
+  const double r = std::hypot(elbow.x(), elbow.y());
+  const geometry::Capsule bar{Vec3(r, 0.0, elbow.z() - 0.12), Vec3(r, 0.0, elbow.z() + 0.12), 0.02};
+  return elbow3Scene({bar}, escape, start, target);
+}
+
+TEST(ChainNavigation, ABinTrapsTheToolWhichEscapesWithoutAnyLinkTouching) {
+  const Judged plain = runAndJudge(elbow3Scene(bin(), false));
+  EXPECT_TRUE(plain.run.metrics.trap_detected);
+  EXPECT_FALSE(plain.run.metrics.reached);
+  EXPECT_GT(plain.run.metrics.final_error, 0.2);
+  EXPECT_EQ(plain.navigation_rows, 0);
+  EXPECT_EQ(plain.trap_rows, 1);  // reported once while it lasts
+
+  const Judged esc = runAndJudge(elbow3Scene(bin(), true));
+  EXPECT_TRUE(esc.run.metrics.trap_detected);
+  EXPECT_TRUE(esc.run.metrics.reached);
+  EXPECT_LT(esc.run.metrics.final_error, 0.002);
+  EXPECT_GT(esc.navigation_rows, 0);
+  EXPECT_GT(esc.run.metrics.navigation_time, 0.0);
+  // the independent checker: no link penetrates, at any recorded posture, self pairs included
+  EXPECT_GT(esc.fcl_min, 0.0);
+  EXPECT_GT(esc.fcl_self, 0.0);
+  EXPECT_GT(*esc.run.metrics.min_clearance, 0.0);
+}
+
+TEST(ChainNavigation, AnArmHeldByItsElbowIsTrappedAndEscapes) {
+  const ChainScenario s = elbowBarScene(false);
+  const geometry::Shape bar = s.obstacles[0].shape.shape;
+  const Vec3 target = s.target.position;
+  // the tool's way is free (by more than the repulsion range)
+  ASSERT_GT(geometry::signedDistance(geometry::Capsule{s.start_x, target, 0.0}, bar).distance, 0.1);
+  ChainLoop loop = makeChainLoop(s);
+  ChainStepRecord rec;
+  bool trapped = false;
+  ArmTrap kind = ArmTrap::none;
+  for (long k = 0; static_cast<double>(k) * s.dt < s.duration && !trapped; ++k) {
+    chainControl(s, loop, static_cast<double>(k) * s.dt, rec);
+    if (loop.navigation.trap_now) {
+      trapped = true;
+      kind = loop.navigation.last_trap;
+      // the tool point itself is out of the bar's range, its line of sight free; a link is in it
+      EXPECT_GT(surfacePoint(bar, rec.x).distance, s.repulsion.obstacles.range);
+      EXPECT_FALSE(segmentBlocked(bar, rec.x, target));
+      EXPECT_LT(loop.arm_data.clearance, s.repulsion.obstacles.range);
+      EXPECT_GT((rec.x - target).norm(), 0.1);
+    }
+    chainAdvance(s, loop);
+  }
+  EXPECT_TRUE(trapped);
+  EXPECT_EQ(kind, ArmTrap::link);
+  // without the escape it stays there; with it the arm goes round and no link touches
+  const Judged plain = runAndJudge(s);
+  EXPECT_FALSE(plain.run.metrics.reached);
+  EXPECT_GT(plain.run.metrics.final_error, 0.2);
+  const Judged esc = runAndJudge(elbowBarScene(true));
+  EXPECT_TRUE(esc.run.metrics.reached);
+  EXPECT_GT(esc.navigation_rows, 0);
+  EXPECT_GT(esc.fcl_min, 0.0);
+  EXPECT_GT(esc.fcl_self, 0.0);
+}
+
+// The bin of the first test rising at 3 cm/s: the trap opens while the arm waits. With and
+// without the escape the trap is detected, then the tool reaches its target, and no link touches
+// the moving walls (FCL at each row's time).
+TEST(ChainNavigation, ATrapThatOpensWhileTheArmWaits) {
+  for (bool escape : {false, true}) {
+    ChainScenario s = elbow3Scene(bin(), escape);
+    for (ChainObstacle& o : s.obstacles) o.shape.velocity = Vec3(0.0, 0.0, 0.03);
+    const Judged j = runAndJudge(s);
+    EXPECT_TRUE(j.run.metrics.trap_detected) << escape;
+    EXPECT_TRUE(j.run.metrics.reached) << escape;
+    EXPECT_LT(j.run.metrics.final_error, 0.002) << escape;
+    EXPECT_GT(j.fcl_min, 0.0) << escape;
+    EXPECT_GT(j.fcl_self, 0.0) << escape;
+  }
+}
+
+// Steps in both kinds of episode (the box edge: a tool episode; the held elbow: a link episode)
+// allocate nothing.
+TEST(ChainNavigation, StepsInNavigationAllocateNothing) {
+  for (int scene = 0; scene < 2; ++scene) {
+    ChainScenario s = elbow3Scene(bin(), true);
+    ChainLoop loop = makeChainLoop(s);
+    ChainStepRecord rec;
+    rec.q = rec.qd = rec.tau = ChainVec::Zero(3);
+    long k = 0;
+    for (; static_cast<double>(k) * s.dt < s.duration && loop.navigation.nav.mode != ControlMode::navigation; ++k) {
+      chainControl(s, loop, static_cast<double>(k) * s.dt, rec);
+      chainAdvance(s, loop);
+    }
+    ASSERT_EQ(loop.navigation.nav.mode, ControlMode::navigation);
+    EXPECT_EQ(loop.navigation.kind, scene == 0 ? ArmTrap::tool : ArmTrap::link);
+    const long k0 = k;
+    const std::size_t n = testsupport::countAllocations([&] {
+      for (; k < k0 + 200; ++k) {
+        chainControl(s, loop, static_cast<double>(k) * s.dt, rec);
+        chainAdvance(s, loop);
+      }
+    });
+    EXPECT_EQ(n, 0u);
+    EXPECT_EQ(rec.mode, ControlMode::navigation);
+  }
+}
+
+}  // namespace
+}  // namespace impnav

@@ -1,0 +1,196 @@
+// The rates of the whole-arm trap escape over the seeded trap families (bench/trap_families.hpp,
+// docs/trap-escape.md): per arm and family, each scene run through the scenario path (simulate on
+// its ChainScenario) without and with the escape (controller.navigation). Without: "trapped" =
+// a trap was detected and the tool did not reach its target. With: "reached untouched" = the
+// final error within the tolerance and the independent FCL checker (tests/support/
+// fcl_arm_checker.hpp) finds every link–obstacle and self-pair distance positive on every recorded
+// posture (every 5th step, 100 Hz). Every failure is listed with its seed and why.
+//
+//   cmake --build --preset ci --target impnav_trap_escape_rates
+//   build/ci/tests/impnav_trap_escape_rates [SEEDS=50] [FIRST=0] [ARMS=panda,elbow3] [FAMILIES=all]
+//   build/ci/tests/impnav_trap_escape_rates --yaml DIR ARM FAMILY SEED   (the scene as two
+//     scenario files, DIR/<name>_escape.yaml and DIR/<name>_plain.yaml, for `impnav run`)
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "impnav/bench/trap_families.hpp"
+#include "impnav/sim/chain_simulate.hpp"
+#include "support/fcl_arm_checker.hpp"
+
+using namespace impnav;
+using namespace impnav::bench;
+
+namespace {
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string w;
+  while (std::getline(in, w, ',')) out.push_back(w);
+  return out;
+}
+
+struct Judged {
+  bool reached = false;
+  double final_error = 0.0;
+  double clearance = 0.0;        // FCL, link–obstacle, min over the recorded rows [m]
+  double self = 0.0;             // FCL, self pairs [m]
+  std::string link;              // closest link at the minimum
+  bool trap = false;
+  double navigation_time = 0.0;
+  double max_rot_nav = 0.0;
+  int status = 0;
+};
+
+Judged judge(const ChainScenario& sc, bool fcl) {
+  const ChainSimResult r = simulate(sc);
+  Judged j;
+  j.status = r.metrics.status;
+  j.final_error = r.metrics.final_error;
+  j.reached = r.metrics.status == 0 && r.metrics.final_error <= sc.tolerance;
+  j.trap = r.metrics.trap_detected;
+  j.navigation_time = r.metrics.navigation_time;
+  j.clearance = j.self = 1e9;
+  if (!fcl) return j;
+  const std::vector<geometry::MovingShape> obstacles = movingShapes(sc.obstacles);
+  const ArmRepulsionModel model = makeArmRepulsionModel(
+      *sc.chain, obstacles.size(), std::span<const ChainVec>(&sc.home, 1), selfPairNear(sc));
+  testsupport::FclArmChecker checker(*sc.chain, obstacles);
+  std::vector<std::pair<int, int>> pairs;
+  for (const ShapePair& p : model.self_pairs) pairs.emplace_back(p.a, p.b);
+  checker.setSelfPairs(pairs);
+  for (const ChainStepRecord& row : r.records) {
+    const testsupport::ArmStepClearance c = checker.check(row.q, row.t);
+    if (c.obstacles < j.clearance) {
+      j.clearance = c.obstacles;
+      if (c.shape >= 0) j.link = sc.chain->shapes[static_cast<std::size_t>(c.shape)].link;
+    }
+    j.self = std::min(j.self, c.self);
+  }
+  return j;
+}
+
+std::string vec(const Vec3& v) { return fmt::format("[{:.17g}, {:.17g}, {:.17g}]", v.x(), v.y(), v.z()); }
+
+std::string yamlOf(const TrapArm& arm, const ChainScenario& s) {
+  std::string y = fmt::format("# {} (bench/trap_families.hpp), written by impnav_trap_escape_rates --yaml\n",
+                              s.name);
+  std::string home;
+  for (int i = 0; i < s.home.size(); ++i) home += fmt::format("{}{:.17g}", i ? ", " : "", s.home[i]);
+  if (arm.name == "panda")
+    y += fmt::format("name: {}\nrobot: {{model: panda, home: [{}]}}\n", s.name, home);
+  else
+    y += fmt::format("name: {}\nrobot: {{file: {}, home: [{}]}}\n", s.name, arm.file, home);
+  y += "start: {joints: [";
+  for (int i = 0; i < s.start_q.size(); ++i) y += fmt::format("{}{:.17g}", i ? ", " : "", s.start_q[i]);
+  y += "]}\n";
+  y += fmt::format("target: {}\nobstacles:\n", vec(s.target.position));
+  for (const ChainObstacle& o : s.obstacles) {
+    if (const auto* b = std::get_if<geometry::Box>(&o.shape.shape)) {
+      const Eigen::Quaterniond q(b->rotation);
+      y += fmt::format("  - {{shape: box, center: {}, size: {}, orientation: {{quaternion: [{:.17g}, "
+                       "{:.17g}, {:.17g}, {:.17g}]}}}}\n",
+                       vec(b->center), vec(b->size), q.w(), q.x(), q.y(), q.z());
+    } else if (const auto* c = std::get_if<geometry::Capsule>(&o.shape.shape)) {
+      y += fmt::format("  - {{shape: capsule, from: {}, to: {}, radius: {:.17g}}}\n", vec(c->a),
+                       vec(c->b), c->radius);
+    }
+  }
+  const RepulsionParams& rp = s.repulsion.obstacles;
+  y += fmt::format("controller:\n  stiffness: {}\n  damping: {}\n  repulsion: {{gain: {}, range: {}, "
+                   "damping: {}}}\n",
+                   s.controller.stiffness, s.controller.damping, rp.gain, rp.range, rp.damping);
+  if (s.navigation.enabled) y += fmt::format("  navigation: {{gain: {}}}\n", s.navigation.gain);
+  y += fmt::format("simulation: {{dt: {}, duration: {}, integrator: euler, record_every: {}}}\n",
+                   s.dt, s.duration, s.record_every);
+  y += fmt::format("success: {{tolerance: {}}}\n", s.tolerance);
+  return y;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "--yaml") {
+    if (argc != 6) {
+      std::fprintf(stderr, "usage: --yaml DIR ARM FAMILY SEED\n");
+      return 2;
+    }
+    const TrapArm arm = makeTrapArm(argv[3]);
+    const TrapScene sc = makeTrapScene(arm, trapFamilyFrom(argv[4]), std::strtoull(argv[5], nullptr, 10));
+    if (!sc.valid) {
+      std::fprintf(stderr, "no valid scene for that seed\n");
+      return 1;
+    }
+    for (bool on : {true, false}) {
+      ChainScenario s = withEscape(sc.scenario, on);
+      s.name += on ? "_escape" : "_plain";
+      std::ofstream(std::string(argv[2]) + "/" + s.name + ".yaml") << yamlOf(arm, s);
+    }
+    return 0;
+  }
+  const int seeds = argc > 1 ? std::atoi(argv[1]) : 50;
+  const int first = argc > 2 ? std::atoi(argv[2]) : 0;
+  const std::vector<std::string> arms = split(argc > 3 ? argv[3] : "panda,elbow3");
+  std::vector<TrapFamily> families;
+  if (argc > 4 && std::string(argv[4]) != "all")
+    for (const std::string& w : split(argv[4])) families.push_back(trapFamilyFrom(w));
+  else
+    for (int i = 0; i < kTrapFamilyCount; ++i) families.push_back(static_cast<TrapFamily>(i));
+
+  std::printf("| arm | family | scenes | without escape: trapped (detected, not reached) | "
+              "with: reached untouched | with: reached | with: collided (FCL) | "
+              "median navigation time [s] | min clearance with [m] |\n"
+              "|---|---|---|---|---|---|---|---|---|\n");
+  std::vector<std::string> failures;
+  for (const std::string& name : arms) {
+    const TrapArm arm = makeTrapArm(name);
+    for (TrapFamily f : families) {
+      int made = 0, trapped = 0, ok = 0, reached = 0, collided = 0;
+      std::vector<double> nav_times;
+      double min_clear = 1e9;
+      for (int seed = first; seed < first + seeds; ++seed) {
+        const TrapScene sc = makeTrapScene(arm, f, static_cast<std::uint64_t>(seed));
+        if (!sc.valid) {
+          failures.push_back(fmt::format("{} {} seed {}: no scene ({} draws broke a condition)",
+                                         name, toString(f), seed, kTrapDraws));
+          continue;
+        }
+        ++made;
+        const Judged plain = judge(withEscape(sc.scenario, false), false);
+        const bool was_trapped = plain.trap && !plain.reached;
+        trapped += was_trapped;
+        const Judged esc = judge(withEscape(sc.scenario, true), true);
+        const bool clear = esc.clearance > 0.0 && esc.self > 0.0;
+        reached += esc.reached;
+        collided += !clear;
+        ok += esc.reached && clear;
+        min_clear = std::min(min_clear, esc.clearance);
+        nav_times.push_back(esc.navigation_time);
+        if (!was_trapped || !(esc.reached && clear))
+          failures.push_back(fmt::format(
+              "{} {} seed {}: without: {}{} (error {:.3f} m); with: {}{} error {:.3f} m, "
+              "clearance {:.4f} m ({}), self {:.4f} m, navigation {:.1f} s{}",
+              name, toString(f), seed, plain.trap ? "trap detected" : "no trap",
+              plain.reached ? ", reached" : "", plain.final_error,
+              esc.reached ? "reached" : "NOT reached", clear ? "" : ", COLLIDED", esc.final_error,
+              esc.clearance, esc.link, esc.self, esc.navigation_time,
+              esc.status ? fmt::format(", status {}", esc.status) : ""));
+      }
+      std::sort(nav_times.begin(), nav_times.end());
+      std::printf("| %s | %s | %d | %d | %d | %d | %d | %.1f | %.4f |\n", name.c_str(), toString(f),
+                  made, trapped, ok, reached, collided,
+                  nav_times.empty() ? 0.0 : nav_times[nav_times.size() / 2], min_clear);
+      std::fflush(stdout);
+    }
+  }
+  std::printf("\nfailures and exceptions:\n");
+  for (const std::string& s : failures) std::printf("- %s\n", s.c_str());
+  return 0;
+}
