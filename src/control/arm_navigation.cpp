@@ -223,12 +223,27 @@ void armNavigationStep(const Chain& chain, const ArmNavigationParams& p, ArmNavi
     gap = closestContact(arm, p.range, closest) >= 0 ? 0.0 : sp.distance;
     speed2 = xdot.squaredNorm();
   } else {
-    held = closestContact(arm, p.range, s.obstacle);
-    if (!away || held < 0) return endEpisode(s);
-    const ArmContact& c = arm.contacts[static_cast<std::size_t>(held)];
-    s.shape = c.shape;
+    // the link shape closest to the holder (every shape: it may have left the range)
+    const geometry::Shape& holder = obstacles[static_cast<std::size_t>(s.obstacle)];
+    geometry::DistanceResult c;
+    for (std::size_t i = 0; i < arm.posed.size(); ++i) {
+      if (chain.shapes[i].body < 0) continue;
+      const geometry::DistanceResult r = geometry::signedDistance(arm.posed[i], holder);
+      if (r.distance < c.distance) {
+        c = r;
+        held = static_cast<int>(i);
+      }
+    }
+    // Its way is free when no link is within R of the holder any more, the held point carried
+    // along the tool's remaining way x_d − x passes the holder (the link's line of sight), and the
+    // tool's own line of sight is free.
+    if (!away || held < 0 ||
+        (!(c.distance < p.range) && !segmentBlocked(holder, c.point_a, c.point_a + (xd - x)) &&
+         blockingObstacle(obstacles, x, xd) < 0))
+      return endEpisode(s);
+    s.shape = held;
     v1 = -c.normal;
-    chainPointJacobian(chain, kin, chain.shapes[static_cast<std::size_t>(c.shape)].body, c.point,
+    chainPointJacobian(chain, kin, chain.shapes[static_cast<std::size_t>(held)].body, c.point_a,
                        s.J);
     speed2 = (s.J * qd).squaredNorm();
   }

@@ -40,7 +40,10 @@
 //     outward normal there, N0 chosen at the start as above), in the decoupled form of the
 //     repulsion (arm_repulsion.hpp): τ = g m Ks, g = Jpᵀ Vs/|Vs|, m = 1/(gᵀ M⁻¹ g + λ²).
 //     The link slides round the holder's surface (over a bar, along a board to its edge, out of a
-//     gap) and the episode ends when no link is within R of the holder.
+//     gap). The held point p is the closest point of any link shape to the holder at each step;
+//     the episode ends when no link is within R of the holder, p's line of sight is free (the
+//     segment p → p + (x_d − x): the point carried along the tool's remaining way, misses the
+//     holder) and the tool's is free too.
 // Every link's repulsion keeps acting in both kinds (the thesis switched the tool's off: a point
 // on a tangent cannot hit what it goes round, a whole arm can).
 //
