@@ -43,8 +43,7 @@ ChainScenario elbow3Scene(const std::vector<geometry::Shape>& obstacles, bool es
   s.name = "elbow3_trap";
   s.robot = "elbow3";
   s.chain = elbow3();
-  s.home = ChainVec(3);
-  s.home << 0.5, 0.6, -1.2;
+  s.home = Vec3(0.5, 0.6, -1.2);
   const ChainIkResult ik = chainInverseKinematics(*s.chain, start, s.home);
   EXPECT_TRUE(ik.converged);
   s.start_q = ik.q;
@@ -83,6 +82,21 @@ Judged runAndJudge(const ChainScenario& s) {
     j.trap_rows += (r.flags & kFlagTrap) != 0;
   }
   return j;
+}
+
+// The joint stops simulate() applies after each step (sim/chain_simulate.cpp), for the loops
+// stepped by hand here.
+void stops(const Chain& chain, ChainLoop& l) {
+  for (int i = 0; i < chain.dof; ++i) {
+    const ChainJoint& j = chain.joints[i];
+    if (l.q[i] > j.q_max) {
+      l.q[i] = j.q_max;
+      l.qd[i] = std::min(l.qd[i], 0.0);
+    } else if (l.q[i] < j.q_min) {
+      l.q[i] = j.q_min;
+      l.qd[i] = std::max(l.qd[i], 0.0);
+    }
+  }
 }
 
 // A bin (three walls 2 cm thick, 20 cm high) open toward the start, its back wall across the
@@ -150,6 +164,7 @@ TEST(ChainNavigation, AnArmHeldByItsElbowIsTrappedAndEscapes) {
       EXPECT_GT((rec.x - target).norm(), 0.1);
     }
     chainAdvance(s, loop);
+    stops(*s.chain, loop);
   }
   EXPECT_TRUE(trapped);
   EXPECT_EQ(kind, ArmTrap::link);
@@ -180,18 +195,21 @@ TEST(ChainNavigation, ATrapThatOpensWhileTheArmWaits) {
   }
 }
 
-// Steps in both kinds of episode (the box edge: a tool episode; the held elbow: a link episode)
+// Steps in both kinds of episode (the bin: a tool episode; the held elbow: a link episode)
 // allocate nothing.
 TEST(ChainNavigation, StepsInNavigationAllocateNothing) {
   for (int scene = 0; scene < 2; ++scene) {
-    ChainScenario s = elbow3Scene(bin(), true);
+    const ChainScenario s = scene == 0 ? elbow3Scene(bin(), true) : elbowBarScene(true);
     ChainLoop loop = makeChainLoop(s);
     ChainStepRecord rec;
     rec.q = rec.qd = rec.tau = ChainVec::Zero(3);
     long k = 0;
-    for (; static_cast<double>(k) * s.dt < s.duration && loop.navigation.nav.mode != ControlMode::navigation; ++k) {
+    for (; static_cast<double>(k) * s.dt < s.duration &&
+           loop.navigation.nav.mode != ControlMode::navigation;
+         ++k) {
       chainControl(s, loop, static_cast<double>(k) * s.dt, rec);
       chainAdvance(s, loop);
+      stops(*s.chain, loop);
     }
     ASSERT_EQ(loop.navigation.nav.mode, ControlMode::navigation);
     EXPECT_EQ(loop.navigation.kind, scene == 0 ? ArmTrap::tool : ArmTrap::link);
@@ -200,6 +218,7 @@ TEST(ChainNavigation, StepsInNavigationAllocateNothing) {
       for (; k < k0 + 200; ++k) {
         chainControl(s, loop, static_cast<double>(k) * s.dt, rec);
         chainAdvance(s, loop);
+        stops(*s.chain, loop);
       }
     });
     EXPECT_EQ(n, 0u);
