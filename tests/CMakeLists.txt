@@ -32,7 +32,7 @@ target_link_libraries(impnav_whole_arm_rates PRIVATE impnav impnav_fcl_check imp
 # test; built only when asked for (--target impnav_trap_escape_rates).
 add_executable(impnav_trap_escape_rates EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/tools/trap_escape_rates.cpp)
 target_include_directories(impnav_trap_escape_rates PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(impnav_trap_escape_rates PRIVATE impnav fcl impnav_warnings impnav_build_flags)
+target_link_libraries(impnav_trap_escape_rates PRIVATE impnav impnav_fcl_check impnav_warnings impnav_build_flags)
 
 # An outside project finds the installed impnav with find_package(impnav).
 add_test(NAME find_package_consumer
