@@ -313,7 +313,7 @@ TrapScene makeTrapScene(const TrapArm& arm, TrapFamily family, std::uint64_t see
                 geometry::signedDistance(geometry::Capsule{x0, xd, 0.0}, o).distance <= 0.0;
     if (blocked != want_blocked) continue;
     ArmCollision check(chain, obs, reference);
-    const ArmClearance at0 = check.clearance(q0, 1.0), atT = check.clearance(qT, 1.0);
+    const ArmClearance at0 = check.clearance(q0), atT = check.clearance(qT);
     if (std::getenv("IMPNAV_TRAP_DEBUG"))
       std::fprintf(stderr, "draw %d: start %.3f / %.3f, target %.3f / %.3f\n", draw, at0.obstacles,
                    at0.self, atT.obstacles, atT.self);
