@@ -220,10 +220,7 @@ BenchProblem makeProblem(const BenchArm& arm, SceneFamily family, int index) {
         q0[i] = std::clamp(arm.home[i] + g.uni(-0.15, 0.15), chain.joints[i].q_min, chain.joints[i].q_max);
       start_ok = check.isFree(q0, kStartMargin, kSelfMargin);
     }
-    if (!start_ok) {
-      if (std::getenv("IMPNAV_BENCH_DEBUG")) std::fprintf(stderr, "draw %d: start\n", draw);
-      continue;
-    }
+    if (!start_ok) continue;
     // the target's posture: IK from an approach posture (the wrist put short of the target on
     // the line from the base axis, so that the hand points at it), the start, the home, and
     // three seeded postures
@@ -251,10 +248,8 @@ BenchProblem makeProblem(const BenchArm& arm, SceneFamily family, int index) {
       }
       seeds.push_back(s);
     }
-    int unreached = 0;
     for (const ChainVec& seed : seeds) {
       const ChainIkResult r = chainInverseKinematics(chain, target, seed, ik);
-      unreached += !r.converged;
       if (!r.converged || !check.isFree(r.q, kTargetMargin, kSelfMargin)) continue;
       p.valid = true;
       p.obstacles = std::move(obstacles);
@@ -266,8 +261,6 @@ BenchProblem makeProblem(const BenchArm& arm, SceneFamily family, int index) {
       p.target_clearance = std::min(c1.obstacles, c1.self);
       return p;
     }
-    if (std::getenv("IMPNAV_BENCH_DEBUG"))
-      std::fprintf(stderr, "draw %d: target (%d of %zu IK unconverged)\n", draw, unreached, seeds.size());
   }
   return p;
 }

@@ -314,9 +314,6 @@ TrapScene makeTrapScene(const TrapArm& arm, TrapFamily family, std::uint64_t see
     if (blocked != want_blocked) continue;
     ArmCollision check(chain, obs, reference);
     const ArmClearance at0 = check.clearance(q0), atT = check.clearance(qT);
-    if (std::getenv("IMPNAV_TRAP_DEBUG"))
-      std::fprintf(stderr, "draw %d: start %.3f / %.3f, target %.3f / %.3f\n", draw, at0.obstacles,
-                   at0.self, atT.obstacles, atT.self);
     if (at0.obstacles < 0.03 * s || atT.obstacles < 0.03 * s) continue;
     if (at0.self < 0.005 || atT.self < 0.005) continue;
     sc.start_clearance = at0.obstacles;
