@@ -91,6 +91,8 @@ MethodResult judgeReactive(const bench::BenchArm& arm, const bench::BenchProblem
   m.work = o.steps;
   m.path_length = jointLength(o.q);
   m.compute_seconds = o.compute_seconds;
+  m.trap_detected = o.trap_detected;
+  m.navigation_s = o.navigation_time;
   m.per_step_us = o.steps > 0 ? 1e6 * o.compute_seconds / static_cast<double>(o.steps) : 0.0;
   m.failure = !o.finite ? "blew_up" : m.collided ? "collision" : m.joint_limit ? "joint_limit"
             : !o.reached ? (o.stalled ? "stalled" : "not_reached") : "";
@@ -167,6 +169,7 @@ void writeRuns(const std::vector<bench::BenchArm>& arms, const std::vector<Job>&
       bench::ReactiveMethod method;
       if (m == "impnav_whole_arm") method = bench::ReactiveMethod::whole_arm;
       else if (m == "impnav_tool_only") method = bench::ReactiveMethod::tool_only;
+      else if (m == "impnav_navigation") method = bench::ReactiveMethod::navigation;
       else continue;
       const ChainScenario sc = bench::benchScenario(arms[jobs[j].arm], results[j].problem, method, rs);
       const RunOutcome o = runScenario(AnyScenario(sc), dir, ro);
@@ -189,7 +192,7 @@ int main(int argc, char** argv) {
   std::string runs_dir;
   app.add_option("--arms", arms_s, "comma-separated: panda, ur5e");
   app.add_option("--families", families_s, "comma-separated: shelf, cage, boxes, bars, under");
-  app.add_option("--methods", methods_s, "comma-separated: impnav_whole_arm, impnav_tool_only, potential_field, rrt_connect");
+  app.add_option("--methods", methods_s, "comma-separated: impnav_whole_arm, impnav_tool_only, impnav_navigation, potential_field, rrt_connect");
   app.add_option("--problems", problems, "problems per family and arm")->check(CLI::Range(1, 100000));
   app.add_option("--first", first, "index of the first problem")->check(CLI::NonNegativeNumber);
   app.add_option("--threads", threads, "worker threads (the results do not depend on it)")->check(CLI::Range(1, 64));
@@ -211,7 +214,8 @@ int main(int argc, char** argv) {
     for (const std::string& f : split(families_s)) families.push_back(bench::sceneFamilyFrom(f));
     const std::vector<std::string> methods = split(methods_s);
     for (const std::string& m : methods)
-      if (m != "impnav_whole_arm" && m != "impnav_tool_only" && m != "potential_field" && m != "rrt_connect")
+      if (m != "impnav_whole_arm" && m != "impnav_tool_only" && m != "impnav_navigation" &&
+          m != "potential_field" && m != "rrt_connect")
         throw Error("--methods: unknown method '" + m + "'");
 
     std::vector<Job> jobs;
@@ -234,6 +238,7 @@ int main(int argc, char** argv) {
             if (m == "rrt_connect") r.methods.push_back(judgePlanner(arm, r.problem, rrt, judge, rs.tolerance));
             else if (m == "impnav_whole_arm") r.methods.push_back(judgeReactive(arm, r.problem, bench::ReactiveMethod::whole_arm, rs, judge));
             else if (m == "impnav_tool_only") r.methods.push_back(judgeReactive(arm, r.problem, bench::ReactiveMethod::tool_only, rs, judge));
+            else if (m == "impnav_navigation") r.methods.push_back(judgeReactive(arm, r.problem, bench::ReactiveMethod::navigation, rs, judge));
             else r.methods.push_back(judgeReactive(arm, r.problem, bench::ReactiveMethod::potential_field, rs, judge));
           }
         }

@@ -22,7 +22,7 @@ double quantile(std::vector<double> v, double p) {
 }
 
 struct Group {
-  int problems = 0, success = 0;
+  int problems = 0, success = 0, traps = 0;
   std::map<std::string, int> failures;
   std::vector<double> reach, compute, per_step;
 };
@@ -33,20 +33,20 @@ void writeResultsCsv(const std::filesystem::path& file, const std::vector<Proble
   std::string s =
       "arm,family,index,seed,method,success,failure,reached,collided,joint_limit,final_error_m,"
       "fcl_clearance_m,fcl_self_clearance_m,time_to_reach_s,end_time_s,work,path_length_rad,"
-      "compute_s,per_step_us\n";
+      "trap_detected,navigation_s,compute_s,per_step_us\n";
   for (const ProblemResult& r : results) {
     const bench::BenchProblem& p = r.problem;
     if (!p.valid) {
-      s += fmt::format("{},{},{},{},none,0,no_problem,0,0,0,,,,,,,,,\n", p.arm,
+      s += fmt::format("{},{},{},{},none,0,no_problem,0,0,0,,,,,,,,,,,\n", p.arm,
                        bench::toString(p.family), p.index, p.seed);
       continue;
     }
     for (const MethodResult& m : r.methods)
-      s += fmt::format("{},{},{},{},{},{:d},{},{:d},{:d},{:d},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{},{:.6g},{:.6g},{:.4g}\n",
+      s += fmt::format("{},{},{},{},{},{:d},{},{:d},{:d},{:d},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{},{:.6g},{:d},{:.6g},{:.6g},{:.4g}\n",
                        p.arm, bench::toString(p.family), p.index, p.seed, m.method, m.success,
                        m.failure, m.reached, m.collided, m.joint_limit, m.final_error, m.clearance,
                        m.self_clearance, m.time_to_reach, m.end_time, m.work, m.path_length,
-                       m.compute_seconds, m.per_step_us);
+                       m.trap_detected, m.navigation_s, m.compute_seconds, m.per_step_us);
   }
   writeFileAtomically(file, s);
 }
@@ -68,6 +68,7 @@ void writeSummaryJson(const std::filesystem::path& file, const std::vector<Probl
                        &totals[m.method]}) {
         ++g->problems;
         g->success += m.success;
+        g->traps += m.trap_detected;
         if (!m.success) ++g->failures[m.failure];
         if (m.success) g->reach.push_back(m.time_to_reach);
         g->compute.push_back(m.compute_seconds);
@@ -81,6 +82,7 @@ void writeSummaryJson(const std::filesystem::path& file, const std::vector<Probl
     j["success"] = g.success;
     j["success_rate"] = g.problems ? static_cast<double>(g.success) / g.problems : 0.0;
     j["failures"] = g.failures;
+    j["traps_detected"] = g.traps;
     j["time_to_reach_median_s"] = quantile(g.reach, 0.5);
     j["compute_median_s"] = quantile(g.compute, 0.5);
     j["compute_p90_s"] = quantile(g.compute, 0.9);
@@ -94,8 +96,6 @@ void writeSummaryJson(const std::filesystem::path& file, const std::vector<Probl
   j["problems"] = valid;
   j["problems_not_made"] = invalid;
   j["methods"] = info.methods;
-  j["not_available"] = {{"impnav_with_navigation",
-                         "no trap detection/escape for chain arms yet (issue 14)"}};
   j["settings"] = ordered_json::parse(info.settings_json);
   ordered_json g = ordered_json::array();
   for (const auto& [key, grp] : groups) {

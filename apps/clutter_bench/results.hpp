@@ -26,6 +26,8 @@ struct MethodResult {
   long work = 0;                // control steps (reactive) or state-validity checks (planner)
   double path_length = 0.0;     // joint-space length of the motion [rad]
   double compute_seconds = 0.0; // the method's own compute for the problem [s]
+  bool trap_detected = false;   // the impnav methods: a trap was declared
+  double navigation_s = 0.0;    // time spent navigating [s]
   double per_step_us = 0.0;     // per control step (reactive) [µs]; 0 for the planner
 };
 

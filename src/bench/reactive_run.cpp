@@ -32,7 +32,8 @@ double threadSeconds() {
 // within the tolerance, or at rest away from the target for stall_time (a local minimum).
 class RowObserver {
  public:
-  RowObserver(const ReactiveSettings& s, ReactiveOutcome& out) : s_(s), out_(out) {
+  RowObserver(const ReactiveSettings& s, ReactiveOutcome& out, bool stop_on_stall = true)
+      : s_(s), out_(out), stop_on_stall_(stop_on_stall) {
     out_.min_error = std::numeric_limits<double>::infinity();
   }
   void observe(double t, const ChainVec& q, const ChainVec& qd, double err) {
@@ -48,12 +49,13 @@ class RowObserver {
     }
     stalled_ = !at_rest_ && still_since_ >= 0.0 && t - still_since_ >= s_.stall_time;
   }
-  bool done() const { return at_rest_ || stalled_; }
+  bool done() const { return at_rest_ || (stop_on_stall_ && stalled_); }
   bool stalled() const { return stalled_; }
 
  private:
   const ReactiveSettings& s_;
   ReactiveOutcome& out_;
+  bool stop_on_stall_ = true;
   bool at_rest_ = false, stalled_ = false;
   double still_since_ = -1.0;  // when |q̇| last fell below stall_speed (-1: it is above)
 };
@@ -158,6 +160,7 @@ const char* toString(ReactiveMethod m) {
     case ReactiveMethod::whole_arm: return "impnav_whole_arm";
     case ReactiveMethod::tool_only: return "impnav_tool_only";
     case ReactiveMethod::potential_field: return "potential_field";
+    case ReactiveMethod::navigation: return "impnav_navigation";
   }
   return "?";
 }
@@ -175,6 +178,7 @@ ChainScenario benchScenario(const BenchArm& arm, const BenchProblem& pb, Reactiv
     sc.controller.nullspace_stiffness = s.posture_stiffness;
   }
   sc.repulsion = s.repulsion;
+  if (method == ReactiveMethod::navigation) sc.navigation = s.navigation;
   if (method == ReactiveMethod::tool_only) {
     sc.chain = toolOnly(*arm.chain);
     sc.repulsion.self.enabled = false;
@@ -187,7 +191,7 @@ ReactiveOutcome runReactive(const BenchArm& arm, const BenchProblem& pb, Reactiv
   if (method == ReactiveMethod::potential_field) return runPotentialField(arm, pb, s);
   const ChainScenario sc = benchScenario(arm, pb, method, s);
   ReactiveOutcome out;
-  RowObserver rows(s, out);
+  RowObserver rows(s, out, method != ReactiveMethod::navigation);
   ObserverSink sink(rows);
   SimOptions options;
   options.stop = [&rows] { return rows.done(); };
@@ -202,6 +206,8 @@ ReactiveOutcome runReactive(const BenchArm& arm, const BenchProblem& pb, Reactiv
   out.steps = m.steps;
   out.end_time = static_cast<double>(m.steps) * s.dt;
   out.limit_excursion = std::max(0.0, m.max_joint_limit_excursion);
+  out.trap_detected = m.trap_detected;
+  out.navigation_time = m.navigation_time;
   return out;
 }
 

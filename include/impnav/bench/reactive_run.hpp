@@ -31,7 +31,7 @@
 
 namespace impnav::bench {
 
-enum class ReactiveMethod { whole_arm, tool_only, potential_field };
+enum class ReactiveMethod { whole_arm, tool_only, potential_field, navigation };
 const char* toString(ReactiveMethod m);
 
 struct ReactiveSettings {
@@ -47,6 +47,10 @@ struct ReactiveSettings {
   double posture_stiffness = 2.0;             // Kn [1/s^2] (as scenarios/examples/15)
   ArmRepulsionParams repulsion = wholeArmRepulsion();
   PotentialFieldGains field;
+  // impnav with navigation: the whole-arm scenario with controller.navigation (trap escape,
+  // control/arm_navigation.hpp) at the thesis' SNS gain Ks = 1 and the default trap_speed and
+  // trap_time; its run does not end early on a stall (a trap is declared after trap_time).
+  NavigationParams navigation{true, 1.0, NavigationParams{}.trap_speed, NavigationParams{}.trap_time};
   static ArmRepulsionParams wholeArmRepulsion() {
     ArmRepulsionParams p;
     p.obstacles = {true, 3000.0, 0.05, 10.0};
@@ -68,6 +72,8 @@ struct ReactiveOutcome {
   long steps = 0;                 // control steps run
   double compute_seconds = 0.0;   // the thread's CPU time for the whole closed loop [s]
   double limit_excursion = 0.0;   // largest excursion beyond a joint limit [rad] (0: none)
+  bool trap_detected = false;     // the chain simulation declared a trap (impnav methods)
+  double navigation_time = 0.0;   // time spent navigating [s]
 };
 
 // The ChainScenario of an impnav method (whole_arm, tool_only) on a problem: the arm, the start,
