@@ -2,7 +2,8 @@
 # runs impnav_clutter_bench on a few problems twice and compares results.csv without its last two
 # columns (compute_s, per_step_us: measured times).
 #   cmake -DBENCH=<impnav_clutter_bench> -DWORK_DIR=<dir> -P clutter_determinism.cmake
-set(args --arms panda,ur5e --families bars,shelf --problems 1 --duration 1 --rrt-checks 20000 --no-pictures)
+set(args --arms panda,ur5e --families bars,shelf --problems 1 --duration 3 --rrt-checks 20000 --no-pictures
+  --methods impnav_whole_arm,impnav_tool_only,impnav_navigation,potential_field,rrt_connect)
 foreach(t 1 2)
   file(REMOVE_RECURSE ${WORK_DIR}/t${t})
   execute_process(COMMAND ${BENCH} ${args} --threads ${t} --out ${WORK_DIR}/t${t}
@@ -19,7 +20,7 @@ foreach(t 1 2)
   set(rows${t} "${rows}")
 endforeach()
 list(LENGTH rows1 n)
-if(n LESS 17)  # header + 4 problems x 4 methods
+if(n LESS 21)  # header + 4 problems x 5 methods
   message(FATAL_ERROR "results.csv has only ${n} lines")
 endif()
 if(NOT rows1 STREQUAL rows2)
