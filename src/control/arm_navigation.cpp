@@ -27,19 +27,6 @@ int closestContact(const ArmRepulsionData& arm, double range, int only) {
   return best;
 }
 
-// The mass of the coordinate along g (arm_repulsion.hpp's m = 1/(gᵀ M⁻¹ g + λ²), its damping
-// λ² = λmax² (1 − (a/ε)²) below ε).
-double directionMass(const ArmNavigationParams& p, double a) {
-  a = std::max(a, 0.0);
-  double lambda2 = 0.0;
-  if (a < p.singular_threshold) {
-    const double s = a / p.singular_threshold;
-    lambda2 = p.max_damping2 * (1.0 - s * s);
-  }
-  const double den = a + lambda2;
-  return den > 0.0 ? 1.0 / den : 0.0;
-}
-
 // How far the shape reaches beyond the point p along the unit direction t: max over its points y
 // of t · (y − p) [m] (its support function; from the distance to the half-space beyond a far
 // plane across t).
@@ -278,7 +265,8 @@ void armNavigationStep(const Chain& chain, const ArmNavigationParams& p, ArmNavi
   s.g.noalias() = s.J.transpose() * dir;
   s.Minv_g = s.g;
   kin.llt.solveInPlace(s.Minv_g);
-  const double mass = directionMass(p, s.g.dot(s.Minv_g));
+  const double mass =
+      dampedDirectionMass(s.g.dot(s.Minv_g), p.singular_threshold, p.max_damping2);
   s.tau = (mass * p.law.gain) * s.g;
 }
 

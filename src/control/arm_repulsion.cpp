@@ -50,17 +50,6 @@ SelfPairExclusion exclusion(const Chain& chain, int a, int b, const std::vector<
   return SelfPairExclusion::none;
 }
 
-// m = 1 / (a + λ²), a = gᵀ M⁻¹ g, with the variable damping of chain_impedance.hpp.
-double pairMass(const ArmRepulsionParams& p, double a) {
-  a = std::max(a, 0.0);
-  double lambda2 = 0.0;
-  if (a < p.singular_threshold) {
-    const double s = a / p.singular_threshold;
-    lambda2 = p.max_damping2 * (1.0 - s * s);
-  }
-  const double den = a + lambda2;
-  return den > 0.0 ? 1.0 / den : 0.0;
-}
 
 // a = gᵀ M⁻¹ g = |L⁻¹ g|² with M = L Lᵀ (the controller's Cholesky factor): one forward
 // substitution, written out for n <= kMaxChainJoints (Eigen's dynamic-size triangular solver costs
@@ -187,7 +176,8 @@ void armRepulsionTorque(const Chain& chain, const ArmRepulsionModel& model,
   inverseDiagonal(kin.llt, chain.dof, inv_diag);
   // The torque of one pair with gradient d.g, distance r, distance rate rdot.
   auto apply = [&](const RepulsionParams& law, double r, double rdot) {
-    const double mass = pairMass(p, inverseMassQuadratic(kin.llt, inv_diag, d.g, d.Linv_g));
+    const double mass = dampedDirectionMass(inverseMassQuadratic(kin.llt, inv_diag, d.g, d.Linv_g),
+                                            p.singular_threshold, p.max_damping2);
     const double f = fieldForce(law, r, rdot);
     d.tau.noalias() += (mass * f) * d.g;
     return std::pair<double, double>{f, mass};
@@ -354,6 +344,17 @@ const std::string& closestLink(const Chain& chain, const ArmRepulsionData& d) {
   if (d.closest_shape < 0 || static_cast<std::size_t>(d.closest_shape) >= chain.shapes.size())
     return none;
   return chain.shapes[static_cast<std::size_t>(d.closest_shape)].link;
+}
+
+double dampedDirectionMass(double a, double singular_threshold, double max_damping2) {
+  a = std::max(a, 0.0);
+  double lambda2 = 0.0;
+  if (a < singular_threshold) {
+    const double s = a / singular_threshold;
+    lambda2 = max_damping2 * (1.0 - s * s);
+  }
+  const double den = a + lambda2;
+  return den > 0.0 ? 1.0 / den : 0.0;
 }
 
 }  // namespace impnav

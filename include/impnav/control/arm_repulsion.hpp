@@ -52,6 +52,11 @@ struct ArmRepulsionParams {
   double max_damping2 = 1e-3;         // λmax² [1/kg]
 };
 
+// The mass [kg] of a point's coordinate along a joint-space direction g, m = 1 / (a + λ²) with
+// a = gᵀ M⁻¹ g [1/kg] and the variable damping of chain_impedance.hpp, λ² = λmax² (1 − (a/ε)²)
+// below ε (0 above): the repulsion's per-pair mass, and the navigation's link force's.
+double dampedDirectionMass(double a, double singular_threshold, double max_damping2);
+
 // Two of the arm's shapes (indices into Chain::shapes).
 struct ShapePair {
   int a = -1;
