@@ -80,26 +80,9 @@ TEST(ChainForwardDynamics, EnergyIsConservedWithoutTorque) {
 
 TEST(ChainForwardDynamics, Elbow3UrdfEqualsBuiltInElbow3) {
   const ArmParameters<3> p = elbow3Parameters();
-  const Model<3> model = buildModel(p);
   const Chain c = loadUrdfString(elbow3Urdf(p), "elbow3.urdf");
-  ASSERT_EQ(c.dof, 3);
   EXPECT_EQ(c.tool_link, "tool");
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(-2.0, 2.0);
-  for (int s = 0; s < 50; ++s) {
-    const Vec<3> q(u(rng), u(rng), u(rng)), qd(u(rng), u(rng), u(rng)), tau(u(rng), u(rng), u(rng));
-    ChainData d = makeChainData(c);
-    chainForwardDynamics(c, d, q, qd, tau);
-    chainJacobians(c, d);
-    chainJdotQd(c, d, qd);
-    EXPECT_LT((d.tool_p - toolPosition(model, q)).cwiseAbs().maxCoeff(), 1e-12);
-    EXPECT_LT((Mat<3>(d.J) - toolJacobian(model, q)).cwiseAbs().maxCoeff(), 1e-12);
-    EXPECT_LT((d.Jdot_qd - toolJdotQd(model, q, qd)).cwiseAbs().maxCoeff(), 1e-12);
-    EXPECT_LT((Mat<3>(d.M) - massMatrix(model, q)).cwiseAbs().maxCoeff(), 1e-12);
-    EXPECT_LT((Vec<3>(d.bias) - bias(model, q, qd)).cwiseAbs().maxCoeff(), 1e-11);
-    EXPECT_LT((Vec<3>(d.qdd) - forwardDynamics(model, q, qd, tau)).cwiseAbs().maxCoeff(), 1e-10);
-    EXPECT_NEAR(chainEnergy(c, d, q, qd), totalEnergy(model, q, qd), 1e-11);
-  }
+  expectChainIsClosedFormElbow3(c, p, 50, 3);
 }
 
 TEST(ChainForwardDynamics, AccelerationFromTermsEqualsForwardDynamics) {

@@ -7,13 +7,11 @@
 #include <filesystem>
 #include <random>
 
-#include "impnav/model/chain_forward_dynamics.hpp"
 #include "impnav/model/chain_kinematics.hpp"
 #include "impnav/model/chain_loader.hpp"
 #include "impnav/model/chain_shapes.hpp"
-#include "impnav/model/dynamics.hpp"
-#include "impnav/model/kinematics.hpp"
-#include "impnav/model/model.hpp"
+#include "impnav/model/parameters.hpp"
+#include "support/elbow3_urdf.hpp"
 
 namespace impnav {
 namespace {
@@ -22,7 +20,6 @@ const std::filesystem::path kFile = std::filesystem::path(IMPNAV_SOURCE_DIR) / "
 
 TEST(Elbow3Urdf, ChainDynamicsEqualTheClosedFormElbow3) {
   const ArmParameters<3> p = elbow3Parameters();
-  const Model<3> model = buildModel(p);
   const Chain c = loadChainFile(kFile);
   ASSERT_EQ(c.dof, 3);
   EXPECT_EQ(c.tool_link, "tool");
@@ -31,20 +28,7 @@ TEST(Elbow3Urdf, ChainDynamicsEqualTheClosedFormElbow3) {
     EXPECT_EQ(c.joints[i].q_max, p.q_max[i]);
     EXPECT_FALSE(std::isfinite(c.joints[i].effort_limit));  // as the thesis arm: none
   }
-  std::mt19937 rng(14);
-  std::uniform_real_distribution<double> u(-2.0, 2.0);
-  for (int s = 0; s < 100; ++s) {
-    const Vec<3> q(u(rng), u(rng), u(rng)), qd(u(rng), u(rng), u(rng)), tau(u(rng), u(rng), u(rng));
-    ChainData d = makeChainData(c);
-    chainForwardDynamics(c, d, q, qd, tau);
-    chainJacobians(c, d);
-    chainJdotQd(c, d, qd);
-    EXPECT_LT((d.tool_p - toolPosition(model, q)).cwiseAbs().maxCoeff(), 1e-12);
-    EXPECT_LT((Mat<3>(d.J) - toolJacobian(model, q)).cwiseAbs().maxCoeff(), 1e-12);
-    EXPECT_LT((Mat<3>(d.M) - massMatrix(model, q)).cwiseAbs().maxCoeff(), 1e-12);
-    EXPECT_LT((Vec<3>(d.bias) - bias(model, q, qd)).cwiseAbs().maxCoeff(), 1e-11);
-    EXPECT_LT((Vec<3>(d.qdd) - forwardDynamics(model, q, qd, tau)).cwiseAbs().maxCoeff(), 1e-10);
-  }
+  testsupport::expectChainIsClosedFormElbow3(c, p, 100, 14);
 }
 
 TEST(Elbow3Urdf, ThreeCapsulesTheForearmsEndingAtTheTool) {
