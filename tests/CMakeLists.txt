@@ -28,6 +28,12 @@ add_executable(impnav_whole_arm_rates EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DI
 target_include_directories(impnav_whole_arm_rates PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(impnav_whole_arm_rates PRIVATE impnav impnav_fcl_check impnav_warnings impnav_build_flags)
 
+# One crossing scene step by step (docs/whole-arm.md, "What fails, and why"): built only when
+# asked for (--target impnav_whole_arm_trace).
+add_executable(impnav_whole_arm_trace EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/tools/whole_arm_trace.cpp)
+target_include_directories(impnav_whole_arm_trace PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(impnav_whole_arm_trace PRIVATE impnav impnav_fcl_check impnav_warnings impnav_build_flags)
+
 # The trap-escape rates over the seeded trap families (docs/trap-escape.md): a program, not a
 # test; built only when asked for (--target impnav_trap_escape_rates).
 add_executable(impnav_trap_escape_rates EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/tools/trap_escape_rates.cpp)

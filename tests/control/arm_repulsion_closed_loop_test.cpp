@@ -10,7 +10,12 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <random>
 #include <string>
+
+#include "impnav/geometry/distance.hpp"
+#include "impnav/model/chain_kinematics.hpp"
+#include "impnav/model/chain_shapes.hpp"
 
 #include "impnav/model/chain_loader.hpp"
 #include "support/whole_arm_scenes.hpp"
@@ -26,6 +31,7 @@ TEST_P(WholeArmScene, EveryLinkStaysClearWhereTheImpedanceAloneCollides) {
   const Chain arm = loadBundledArm("panda");
   const testsupport::ArmScene sc = testsupport::makeArmScene(arm, GetParam(), 1);
   ASSERT_TRUE(sc.valid) << "no scene for seed 1";
+  ASSERT_FALSE(sc.unavoidable()) << "seed 1's obstacle must miss the arm's fixed core";
   EXPECT_LT(sc.baseline_clearance, 0.0) << "the scene must make the impedance alone collide";
   const testsupport::ArmLoopOutcome o =
       testsupport::runArmLoop(arm, sc, true, testsupport::sceneRepulsion());
@@ -42,6 +48,51 @@ TEST_P(WholeArmScene, EveryLinkStaysClearWhereTheImpedanceAloneCollides) {
   if (GetParam() == ArmSceneFamily::crossing) {
     EXPECT_TRUE(o.reached) << o.final_error;
   }
+}
+
+// The fixed core of the Panda: what no joint moves. The base's capsule, link1's (on joint 1's
+// axis) and the 9 cm ball around the shoulder (link2's capsule is centred where the axes of joints
+// 1 and 2 cross); nothing farther out. Checked at random postures: every core stays inside its
+// shape (points along it, at its radius, are inside or on the shape's surface), and it does not
+// move.
+TEST(WholeArmSceneCore, ThePandasFixedCoreIsTheBaseLink1AndTheShoulderBall) {
+  const Chain arm = loadBundledArm("panda");
+  const std::vector<testsupport::FixedCore> core = testsupport::armFixedCore(arm);
+  ASSERT_EQ(core.size(), 3u);
+  EXPECT_EQ(arm.shapes[static_cast<std::size_t>(core[0].shape)].link, "panda_link0");
+  EXPECT_EQ(arm.shapes[static_cast<std::size_t>(core[1].shape)].link, "panda_link1");
+  EXPECT_EQ(arm.shapes[static_cast<std::size_t>(core[2].shape)].link, "panda_link2");
+  EXPECT_NEAR((core[1].a - Vec3(0, 0, 0)).norm() + (core[1].b - Vec3(0, 0, 0.283)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((core[2].a - Vec3(0, 0, 0.333)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((core[2].b - core[2].a).norm(), 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(core[2].radius, 0.09);
+  ChainData kin = makeChainData(arm);
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 200; ++trial) {
+    ChainVec q(arm.dof);
+    for (int i = 0; i < arm.dof; ++i) {
+      const ChainJoint& j = arm.joints[static_cast<std::size_t>(i)];
+      q[i] = std::uniform_real_distribution<double>(j.q_min, j.q_max)(rng);
+    }
+    chainKinematics(arm, kin, q);
+    for (const testsupport::FixedCore& c : core) {
+      const ChainShape& s = arm.shapes[static_cast<std::size_t>(c.shape)];
+      const geometry::Shape posed = geometry::posed(linkShapeOf(s), bodyPose(kin, s.body));
+      for (double u : {0.0, 0.5, 1.0}) {
+        // the core point, pushed out by its radius in a few directions: still in the shape
+        const Vec3 x = c.a + u * (c.b - c.a);
+        for (const Vec3& d : {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1), Vec3(Vec3(-1, -1, 1).normalized())})
+          EXPECT_LE(geometry::signedDistance(geometry::Sphere{x + c.radius * d, 1e-9}, posed).distance,
+                    1e-9)
+              << s.link << " trial " << trial;
+      }
+    }
+  }
+  // an obstacle through the ball is unavoidable, one passing beside it is not
+  const geometry::MovingShape through{geometry::Sphere{Vec3(0.3, 0, 0.45), 0.05}, Vec3(-0.1, 0, 0)};
+  EXPECT_NEAR(testsupport::fixedCoreClearance(core, through, 6.0), 0.117 - 0.05 - 0.09, 1e-12);
+  const geometry::MovingShape beside{geometry::Sphere{Vec3(0.3, 0.2, 0.45), 0.05}, Vec3(-0.1, 0, 0)};
+  EXPECT_GT(testsupport::fixedCoreClearance(core, beside, 6.0), 0.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Panda, WholeArmScene,

@@ -25,6 +25,15 @@
 //   crossing  the tool moves sideways; a sphere (radius 4–6 cm) moving at 0.15–0.3 m/s crosses the
 //           path, timed to be where a link (any but the hand) is when it has gone half its way
 //
+// Unavoidable scenes. Part of an arm cannot be moved by any joint: a point of a link shape's core
+// (its segment, centre, or the core of its largest inscribed capsule) that lies on the axis of
+// every revolute joint moving that link stays where it is at every posture, and so does the ball
+// of the shape's radius around it (armFixedCore). On the Panda these are the base (link0), link1
+// (its capsule is on joint 1's axis) and a ball of 9 cm around the shoulder (link2's capsule is
+// centred where the axes of joints 1 and 2 cross). An obstacle whose path over the run comes
+// within its radius of that ball cannot be avoided by any controller: the scene records how deep
+// (`fixed_core_clearance` < 0) and the rates program counts such scenes apart.
+//
 // The closed loop: semi-implicit Euler at dt = 1 ms, plant = the controller's model
 // (chainAccelerationFromTerms), torque = chainImpedanceTorque + armRepulsionTorque clipped to
 // the effort limits; the FCL checker (fcl_arm_checker.hpp) on every 5th step (200 Hz).
@@ -69,6 +78,91 @@ inline constexpr double kSceneDuration = 6.0; // [s]
 inline constexpr double kLoopDt = 1e-3;       // [s]
 inline constexpr int kCheckEvery = 5;         // FCL on every 5th step
 
+// A part of the arm no joint can move: the capsule a–b of `radius` (a = b: a ball) is inside
+// shape `shape` at every posture.
+struct FixedCore {
+  int shape = -1;          // Chain::shapes index
+  Vec3 a = Vec3::Zero();   // base frame [m]
+  Vec3 b = Vec3::Zero();
+  double radius = 0.0;     // [m]
+};
+
+// The arm's fixed core (see the header comment): for each shape, its core segment (a sphere's
+// centre; a cylinder's largest inscribed capsule, radius min(r, h/2); a box's inscribed ball at
+// its centre), cut down to the part lying on the axis of every joint from the first to the
+// shape's body (at q = 0, which is enough: a point on all those axes at one posture is on them
+// at every posture, each joint turning the later axes about itself). A prismatic joint moves
+// everything after it: no core there.
+inline std::vector<FixedCore> armFixedCore(const Chain& arm) {
+  ChainData kin = makeChainData(arm);
+  chainKinematics(arm, kin, ChainVec::Zero(arm.dof));
+  std::vector<FixedCore> out;
+  for (std::size_t i = 0; i < arm.shapes.size(); ++i) {
+    const geometry::Shape s =
+        geometry::posed(linkShapeOf(arm.shapes[i]), bodyPose(kin, arm.shapes[i].body));
+    FixedCore c;
+    c.shape = static_cast<int>(i);
+    if (const auto* sp = std::get_if<geometry::Sphere>(&s)) {
+      c.a = c.b = sp->center;
+      c.radius = sp->radius;
+    } else if (const auto* cp = std::get_if<geometry::Capsule>(&s)) {
+      c.a = cp->a;
+      c.b = cp->b;
+      c.radius = cp->radius;
+    } else if (const auto* cy = std::get_if<geometry::Cylinder>(&s)) {
+      c.radius = std::min(cy->radius, 0.5 * cy->height);
+      c.a = cy->center - (0.5 * cy->height - c.radius) * cy->axis;
+      c.b = cy->center + (0.5 * cy->height - c.radius) * cy->axis;
+    } else if (const auto* bx = std::get_if<geometry::Box>(&s)) {
+      c.a = c.b = bx->center;
+      c.radius = 0.5 * bx->size.minCoeff();
+    }
+    bool fixed = true;
+    for (int j = 0; j <= arm.shapes[i].body && fixed; ++j) {
+      if (arm.joints[static_cast<std::size_t>(j)].type == ChainJointType::prismatic) {
+        fixed = false;
+        break;
+      }
+      const Vec3 p = kin.p[static_cast<std::size_t>(j)], u = kin.axis[static_cast<std::size_t>(j)];
+      auto off = [&](const Vec3& x) {
+        const Vec3 d = x - p;
+        return (d - d.dot(u) * u).norm();
+      };
+      constexpr double kOnAxis = 1e-9;  // [m]
+      if (off(c.a) < kOnAxis && off(c.b) < kOnAxis) continue;  // on this axis already
+      // else at most one point of the segment is on the axis: the segment's closest point to it
+      double s_seg = 0.0, t_line = 0.0;
+      constexpr double kLine = 1e3;  // [m], the axis as a long segment
+      geometry::closestSegmentSegment(c.a, c.b, p - kLine * u, p + kLine * u, s_seg, t_line);
+      const Vec3 x = c.a + s_seg * (c.b - c.a);
+      if (off(x) > kOnAxis) {
+        fixed = false;
+        break;
+      }
+      c.a = c.b = x;
+    }
+    if (fixed) out.push_back(c);
+  }
+  return out;
+}
+
+// How far an obstacle's path over [0, duration] keeps out of the arm's fixed core [m] (< 0: no
+// posture avoids it; the depth). Spheres only (the crossing family); other shapes: +infinity.
+inline double fixedCoreClearance(const std::vector<FixedCore>& core,
+                                 const geometry::MovingShape& o, double duration) {
+  const auto* sp = std::get_if<geometry::Sphere>(&o.shape);
+  if (!sp) return std::numeric_limits<double>::infinity();
+  const Vec3 a = sp->center, b = sp->center + o.velocity * duration;
+  double best = std::numeric_limits<double>::infinity();
+  for (const FixedCore& c : core) {
+    double s = 0.0, t = 0.0;
+    geometry::closestSegmentSegment(a, b, c.a, c.b, s, t);
+    const double d = ((a + s * (b - a)) - (c.a + t * (c.b - c.a))).norm() - sp->radius - c.radius;
+    best = std::min(best, d);
+  }
+  return best;
+}
+
 struct ArmScene {
   ArmSceneFamily family = ArmSceneFamily::bar;
   std::uint64_t seed = 0;
@@ -78,6 +172,10 @@ struct ArmScene {
   std::vector<geometry::MovingShape> obstacles;
   std::string link;         // the link whose baseline sweep the obstacle is in
   double baseline_clearance = 0.0;  // FCL, the baseline run [m]
+  // How far the obstacle's path keeps out of the arm's fixed core (fixedCoreClearance) [m];
+  // < 0: unavoidable, the link clearance cannot be above it.
+  double fixed_core_clearance = std::numeric_limits<double>::infinity();
+  bool unavoidable() const { return fixed_core_clearance < 0.0; }
 };
 
 struct ArmLoopOutcome {
@@ -320,6 +418,7 @@ inline ArmScene makeArmScene(const Chain& arm, ArmSceneFamily family, std::uint6
       if (debug) std::fprintf(stderr, "attempt %d: baseline %.3f\n", attempt, base.min_clearance);
       continue;
     }
+    sc.fixed_core_clearance = fixedCoreClearance(armFixedCore(arm), ob, kSceneDuration);
     sc.valid = true;
     return sc;
   }

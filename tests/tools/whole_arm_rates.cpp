@@ -2,7 +2,9 @@
 // per family, how many scenes the generator made, how often the impedance controller alone
 // collides (always, by construction), how often the whole-arm repulsion keeps every link clear
 // (FCL on the recorded trajectory, self pairs included) and how often it reaches the target;
-// every failure listed with its seed. docs/whole-arm.md has the numbers. The whole-arm runs go
+// every failure listed with its seed. A scene whose obstacle passes through the arm's fixed core
+// (a part no joint can move: whole_arm_scenes.hpp, armFixedCore) is unavoidable: it is counted
+// apart, and its clearance compared with the core's depth (no controller can do better). docs/whole-arm.md has the numbers. The whole-arm runs go
 // through the scenario path (armSceneScenario: a ChainScenario run by simulate(), as a scenario
 // file would), their recorded joint trajectories judged by FCL.
 //
@@ -26,12 +28,14 @@ int main(int argc, char** argv) {
   const int first = argc > 2 ? std::atoi(argv[2]) : 0;
   const auto shared = std::make_shared<const Chain>(loadBundledArm("panda"));
   const Chain& arm = *shared;
-  std::printf("| family | scenes | impedance alone collides | whole arm: clear | reached (5 mm) | "
-              "final error median / max [m] | min clearance [m] |\n|---|---|---|---|---|---|---|\n");
+  std::printf("| family | scenes | impedance alone collides | unavoidable (through the fixed core) | "
+              "whole arm: clear (of the avoidable) | reached (5 mm) | "
+              "final error median / max [m] | min clearance, avoidable [m] |\n"
+              "|---|---|---|---|---|---|---|---|\n");
   std::vector<std::string> failures;
   for (ArmSceneFamily f : {ArmSceneFamily::bar, ArmSceneFamily::shelf, ArmSceneFamily::table,
                            ArmSceneFamily::crossing}) {
-    int made = 0, collided = 0, clear = 0, reached = 0;
+    int made = 0, collided = 0, clear = 0, reached = 0, unavoidable = 0;
     std::vector<double> errors;
     double min_clear = 1e9;
     for (int s = first; s < first + seeds; ++s) {
@@ -45,15 +49,21 @@ int main(int argc, char** argv) {
       collided += sc.baseline_clearance < 0.0;
       const ArmLoopOutcome o = runArmScenario(armSceneScenario(shared, sc, true)).loop;
       const bool ok = o.finite && o.min_clearance > 0.0 && o.min_self_clearance > 0.0;
-      clear += ok;
+      unavoidable += sc.unavoidable();
+      if (!sc.unavoidable()) {
+        clear += ok;
+        min_clear = std::min(min_clear, o.min_clearance);
+      }
       reached += o.reached;
       errors.push_back(o.final_error);
-      min_clear = std::min(min_clear, o.min_clearance);
-      if (!ok || !o.reached) {
-        char line[300];
+      if (!ok || !o.reached || sc.unavoidable()) {
+        char line[400], core[120] = "";
+        if (sc.unavoidable())
+          std::snprintf(core, sizeof core, "UNAVOIDABLE (path %.4f m into the fixed core) ",
+                        -sc.fixed_core_clearance);
         std::snprintf(line, sizeof line,
-                      "%s seed %d: %s%s clearance %.4f m (%s), self %.4f m, final error %.4f m",
-                      toString(f), s, ok ? "" : "COLLIDED ", o.reached ? "" : "not reached;",
+                      "%s seed %d: %s%s%s clearance %.4f m (%s), self %.4f m, final error %.4f m",
+                      toString(f), s, core, ok ? "" : "COLLIDED ", o.reached ? "" : "not reached;",
                       o.min_clearance, o.closest_link.c_str(), o.min_self_clearance, o.final_error);
         failures.emplace_back(line);
       }
@@ -61,8 +71,8 @@ int main(int argc, char** argv) {
     std::sort(errors.begin(), errors.end());
     const double median = errors.empty() ? 0.0 : errors[errors.size() / 2];
     const double worst = errors.empty() ? 0.0 : errors.back();
-    std::printf("| %s | %d | %d | %d | %d | %.4f / %.4f | %.4f |\n", toString(f), made, collided,
-                clear, reached, median, worst, min_clear);
+    std::printf("| %s | %d | %d | %d | %d of %d | %d | %.4f / %.4f | %.4f |\n", toString(f), made,
+                collided, unavoidable, clear, made - unavoidable, reached, median, worst, min_clear);
     std::fflush(stdout);
   }
   std::printf("\nfailures:\n");
