@@ -1,5 +1,7 @@
 #include "impnav/control/chain_impedance.hpp"
 
+#include "impnav/control/rescaling.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -17,6 +19,11 @@ ChainImpedanceData makeChainImpedanceData(const Chain& model) {
   d.Jbar = ChainTaskMatrix::Zero(n, 3);
   d.P = ChainMat::Identity(n, n);
   d.tau_task = ChainVec::Zero(n);
+  d.tau_bias = ChainVec::Zero(n);
+  d.tau_force = ChainVec::Zero(n);
+  d.tau_fixed = ChainVec::Zero(n);
+  d.effort_limit = ChainVec::Zero(n);
+  for (int i = 0; i < n; ++i) d.effort_limit[i] = model.joints[i].effort_limit;
   d.tau_null = ChainVec::Zero(n);
   d.tau_limits = ChainVec::Zero(n);
   d.tau = ChainVec::Zero(n);
@@ -55,6 +62,15 @@ void threeDTask(const ChainImpedanceParams& p, ChainImpedanceData& d, int n) {
   d.P.noalias() -= m.J.transpose() * d.Jbar.transpose();
 }
 
+// τ = τ_fixed + α scratch (scratch: the part that scales), rescaling.hpp.
+void rescaleScratch(ChainImpedanceData& d, ChainVec& tau) {
+  const BasicRescaleResult<ChainVec> r = rescaleTorque(d.tau_fixed, d.scratch, d.effort_limit);
+  tau = r.tau;
+  d.scale = r.scale;
+  d.rescaled = r.rescaled;
+  d.bias_saturated = r.bias_saturated;
+}
+
 }  // namespace
 
 void chainImpedanceTorque(const Chain& model, const ChainImpedanceParams& p, ChainImpedanceData& d,
@@ -84,14 +100,16 @@ void chainImpedanceTorque(const Chain& model, const ChainImpedanceParams& p, Cha
   d.singular = d.lambda2 > 0.0;
 
   if (p.coriolis && p.gravity) {
-    d.tau_task += m.bias;
+    d.tau_bias = m.bias;
   } else if (p.gravity || p.coriolis) {
     // bias = C q̇ + G: split by one more pass with q̇ = 0 (G alone)
     d.scratch = m.bias;
     d.tau_limits.setZero();
     chainBias(model, m, d.tau_limits);  // G
-    if (p.gravity) d.tau_task += m.bias;
-    else d.tau_task += d.scratch - m.bias;
+    if (p.gravity) d.tau_bias = m.bias;
+    else d.tau_bias = d.scratch - m.bias;
+  } else {
+    d.tau_bias.setZero();
   }
 
   // Null space: τ_null = P M (Kn (q_p − q) − Dn q̇), P from the task above.
@@ -110,9 +128,21 @@ void chainImpedanceTorque(const Chain& model, const ChainImpedanceParams& p, Cha
     d.limits_active = d.limits_active || (outside && p.joint_limit_damping > 0.0);
   }
 
-  d.tau = d.tau_task + d.tau_null + d.tau_limits;
+  d.tau = d.tau_task + d.tau_bias + d.tau_null + d.tau_limits;
   d.clipped = false;
-  if (p.clip) {
+  d.scale = 1.0;
+  d.rescaled = false;
+  d.bias_saturated = false;
+  if (p.saturation == Saturation::rescale) {
+    // The command's part Jᵀ Λ F; the rest of τ_task (− Jᵀ Λ J̇ q̇) does not scale.
+    if (d.pose_task)
+      d.tau_force.noalias() = d.pose.J6.transpose() * (d.pose.Lambda * d.pose.F);
+    else
+      d.tau_force.noalias() = m.J.transpose() * (d.Lambda * d.F);
+    d.tau_fixed = d.tau_task - d.tau_force + d.tau_bias + d.tau_limits;
+    d.scratch = d.tau_force + d.tau_null;
+    rescaleScratch(d, d.tau);
+  } else if (p.clip) {
     for (int i = 0; i < n; ++i) {
       const double lim = model.joints[i].effort_limit;
       if (std::abs(d.tau[i]) > lim) {
@@ -121,6 +151,11 @@ void chainImpedanceTorque(const Chain& model, const ChainImpedanceParams& p, Cha
       }
     }
   }
+}
+
+void chainRescaleTorque(ChainImpedanceData& d, const ChainVec& extra, ChainVec& tau) {
+  d.scratch = d.tau_force + d.tau_null + extra;
+  rescaleScratch(d, tau);
 }
 
 }  // namespace impnav

@@ -217,6 +217,8 @@ nlohmann::ordered_json summaryJson(const ChainScenario& sc, const RunMetrics& m)
   else
     ctrl["orientation"] = nullptr;
   ctrl["compensation"] = {{"coriolis", c.coriolis}, {"gravity", c.gravity}};
+  if (c.saturation == Saturation::rescale)  // (absent for none, as before the key existed here)
+    ctrl["saturation"] = "rescale";
   if (sc.hasShapes()) ctrl["self_collision"] = lawJson(sc.repulsion.self);
   if (sc.navigation.enabled)  // (absent when off, as before the key existed for these arms)
     ctrl["navigation"] = {{"gain", sc.navigation.gain}, {"trap_speed", sc.navigation.trap_speed},

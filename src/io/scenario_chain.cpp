@@ -111,11 +111,15 @@ LoadedArm loadArm(const Reader& r, const Map& robot, const std::string& origin) 
 void parseChainController(const Reader& r, const Map& c, const Chain& chain,
                           const std::string& robot, ChainScenario& s) {
   ChainImpedanceParams& p = s.controller;
-  for (std::string_view key : {"saturation", "singularity"})
-    if (auto v = c.get(key))
-      r.fail(*v, fmt::format("not available for arms from files yet (the chain impedance "
-                             "controller has stiffness, damping, joint_limit_damping, nullspace, "
-                             "orientation, compensation, repulsion, self_collision, navigation)"));
+  if (auto v = c.get("singularity"))
+    r.fail(*v, "not available for arms from files yet (the chain impedance controller has "
+               "stiffness, damping, joint_limit_damping, nullspace, orientation, compensation, "
+               "saturation, repulsion, self_collision, navigation)");
+  // Cartesian Rescaling (the thesis' key): the whole 3-D or 6-D command, its null space and the
+  // repulsion scaled together within the joints' effort limits.
+  if (auto v = c.get("saturation"))
+    p.saturation = r.choice(*v, {"none", "rescale"}) == "rescale" ? Saturation::rescale
+                                                                   : Saturation::none;
   // Whole-arm repulsion: the thesis' keys and meanings, on every link's collision shapes.
   const bool shapes = !chain.shapes.empty();
   auto noShapes = [&](const Value& v) {

@@ -134,18 +134,29 @@ void chainControl(const ChainScenario& sc, ChainLoop& l, double t, ChainStepReco
   if (l.detect_traps) navigationStep(sc, l, t);
 
   std::uint32_t flags = 0;
-  l.commanded = c.tau_task + c.tau_null + c.tau_limits;  // before the controller's clip
+  l.commanded = c.tau_task + c.tau_bias + c.tau_null + c.tau_limits;  // before the controller's clip
   if (l.repel) l.commanded += l.arm_data.tau;
   if (l.detect_traps) l.commanded += l.navigation.tau;  // a link episode's force (else 0)
+  const bool rescale = sc.controller.saturation == Saturation::rescale;
   if (!l.commanded.allFinite() || !c.tau.allFinite()) {
     flags |= kFlagClamped;
     l.commanded.setZero();
     l.tau.setZero();
   } else {
+    if (rescale) {
+      // Cartesian Rescaling: the command, the null space, the repulsion and a held link's force
+      // scale together by one α (chain_impedance.hpp); the command is then within the limits.
+      l.tau.setZero();  // here: the torques that scale with the command beside τ_force + τ_null
+      if (l.repel) l.tau += l.arm_data.tau;
+      if (l.detect_traps) l.tau += l.navigation.tau;
+      chainRescaleTorque(l.control, l.tau, l.commanded);
+      if (c.rescaled) flags |= kFlagRescaled;
+      if (c.bias_saturated) flags |= kFlagBiasSaturated;
+    }
     for (int i = 0; i < n; ++i) {
       const double lim = chain.joints[i].effort_limit;
       // the actuators can never do more
-      l.tau[i] = std::clamp(l.repel ? l.commanded[i] : c.tau[i], -lim, lim);
+      l.tau[i] = std::clamp(l.repel || rescale ? l.commanded[i] : c.tau[i], -lim, lim);
       if (std::abs(l.commanded[i]) > lim * (1.0 + 1e-12)) flags |= kFlagSaturated;
     }
   }

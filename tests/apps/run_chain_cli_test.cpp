@@ -1,4 +1,5 @@
-// `impnav run` on the bundled arms (scenarios/examples/15_panda_reach.yaml, 16_ur5e_reach.yaml):
+// `impnav run` on the bundled arms (scenarios/examples/15_panda_reach.yaml, 16_ur5e_reach.yaml,
+// 18, 19, 20_panda_rescaling.yaml):
 // exit 0, the target reached below the tolerance, the outputs of a run folder with n joints'
 // columns and no non-finite number.
 #include <string>
@@ -73,6 +74,47 @@ TEST(RunChainCli, PandaKeepsEveryLinkClearOfABarAndReaches) {
 
 TEST(RunChainCli, PandaDucksUnderAMovingBallAndReaches) {
   expectClearReach("19_panda_moving_sphere", "sphere");
+}
+
+// Cartesian Rescaling on an arm from a file through the CLI (scenarios/examples/
+// 20_panda_rescaling.yaml: a fast pose move beyond the Panda's effort limits): summary.json names
+// the scheme, counts the `rescaled` rows (as many as trajectory.csv flags), no `saturated` row,
+// every applied torque within the file's limits; the same file with `saturation: none` is clipped
+// (`saturated`, torque_limit_exceeded) and leaves the straight line farther.
+TEST(RunChainCli, PandaRescalesItsWhole6DCommandWithinTheEffortLimits) {
+  const path dir = test::scratchDir(), out = dir / "out";
+  const path file = path(IMPNAV_SOURCE_DIR) / "scenarios" / "examples" / "20_panda_rescaling.yaml";
+  std::string yaml = test::readText(file);
+  const std::string key = "\n  saturation: rescale";  // the controller's key (not a comment)
+  const std::size_t at = yaml.find(key);
+  ASSERT_NE(at, std::string::npos);
+  yaml.replace(at, key.size(), "\n  saturation: none");
+  test::writeText(dir / "clipped.yaml", yaml);
+  const CliResult r = test::runCli({"run", file.string(), (dir / "clipped.yaml").string(), "--out",
+                                    out.string(), "--no-plots"}, dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json s =
+      nlohmann::json::parse(test::readText(out / "20_panda_rescaling" / "summary.json"));
+  const nlohmann::json c = nlohmann::json::parse(test::readText(out / "clipped" / "summary.json"));
+  EXPECT_EQ(s["controller"]["saturation"], "rescale");
+  EXPECT_FALSE(c["controller"].contains("saturation"));
+  EXPECT_EQ(s["reached"], true);
+  EXPECT_EQ(c["reached"], true);
+  const long rescaled = s["flags_count"]["rescaled"].get<long>();
+  EXPECT_GT(rescaled, 0);
+  EXPECT_EQ(s["flags_count"]["saturated"], 0);
+  EXPECT_EQ(s["torque_limit_exceeded"], false);
+  EXPECT_GT(c["flags_count"]["saturated"].get<long>(), 0);
+  EXPECT_EQ(c["torque_limit_exceeded"], true);
+  const std::vector<double> limits = {87, 87, 87, 87, 12, 12, 12};
+  for (std::size_t i = 0; i < limits.size(); ++i)
+    EXPECT_LE(s["max_abs_torque"][i].get<double>(), limits[i]) << i;
+  EXPECT_GT(c["max_path_deviation"].get<double>(), 10.0 * s["max_path_deviation"].get<double>());
+  const std::string csv = test::readText(out / "20_panda_rescaling" / "trajectory.csv");
+  long rows = 0;
+  for (std::size_t p = csv.find("rescaled"); p != std::string::npos; p = csv.find("rescaled", p + 1))
+    ++rows;
+  EXPECT_EQ(rows, rescaled);  // every step is recorded (record_every 1)
 }
 
 }  // namespace

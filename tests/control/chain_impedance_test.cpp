@@ -2,14 +2,20 @@
 // redundant) and UR5e: the plant's tool acceleration equals the commanded F (full decoupling),
 // the null-space torque leaves the tool alone, a closed loop reaches a target along a straight
 // line with the null space at rest (no drift), the posture pulls the joints, joint-limit dampers
-// and torque clipping act, a singular pose gives bounded torques, nothing allocates.
+// and torque clipping act, a singular pose gives bounded torques, nothing allocates; Cartesian
+// Rescaling (saturation: rescale) keeps the direction of the whole 3-D or 6-D command within
+// reduced effort limits where per-joint clipping turns it, and reports a bias that alone is too
+// heavy.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 #include <string>
 
 #include "impnav/control/chain_impedance.hpp"
+#include "impnav/core/rotation.hpp"
 #include "impnav/model/chain_forward_dynamics.hpp"
 #include "impnav/model/chain_kinematics.hpp"
 #include "impnav/model/chain_loader.hpp"
@@ -200,6 +206,136 @@ TEST(ChainImpedance, SingularTaskIsDampedAndBounded) {
   EXPECT_GT(c.tau.norm(), 0.0);  // the reachable x, y part still pulls
 }
 
+// The Panda with every effort limit scaled by `factor`.
+Chain weakPanda(double factor) {
+  Chain arm = loadBundledArm("panda");
+  for (ChainJoint& j : arm.joints) j.effort_limit *= factor;
+  return arm;
+}
+
+// The plant's task acceleration under c.tau at (q, q̇): [ẍ; ω̇] (6-D task) or ẍ (3-D task).
+Eigen::VectorXd taskAcceleration(const Chain& arm, ChainData& plant, const ChainVec& q,
+                                 const ChainVec& qd, const ChainVec& tau, bool pose) {
+  chainForwardDynamics(arm, plant, q, qd, tau);
+  chainJacobians(arm, plant);
+  chainJdotQd(arm, plant, qd);
+  Eigen::VectorXd a(pose ? 6 : 3);
+  a.head<3>() = plant.J * plant.qdd + plant.Jdot_qd;
+  if (pose) a.tail<3>() = plant.Jr * plant.qdd + plant.Jrdot_qd;
+  return a;
+}
+
+// The angle between a and b [rad], from a's part orthogonal to b (well conditioned near 0).
+double angleBetween(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  const Eigen::VectorXd u = b.normalized();
+  const double along = a.dot(u);
+  return std::atan2((a - along * u).norm(), along);
+}
+
+// On a Panda with 30 % of its effort limits, at random states moving at up to 0.5 rad/s per
+// joint, toward a 6-D pose (0.2 m and 0.8 rad away) and a 3-D point with K = 100 /s²: Cartesian
+// Rescaling gives a torque within every limit whose plant acceleration is α times the command
+// (the same direction, to rounding: nothing else but the exact model is involved), with the
+// null space acting; per-joint clipping of the same command turns the acceleration away from it.
+TEST(ChainImpedance, RescalingKeepsTheDirectionOfThe6DCommandClippingTurnsIt) {
+  const Chain arm = weakPanda(0.3);
+  ChainImpedanceParams p;
+  p.stiffness = 100.0;
+  p.damping = 20.0;
+  p.orientation = {100.0, 20.0};
+  p.joint_limit_damping = 0.0;
+  p.nullspace_stiffness = 2.0;
+  p.posture = pandaReady();
+  ChainImpedanceData c = makeChainImpedanceData(arm);
+  ChainData plant = makeChainData(arm);
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (bool pose : {true, false}) {
+    int rescaled = 0;
+    double worst_rescaled = 0.0;
+    std::vector<double> clip_angles;
+    for (int s = 0; s < 60; ++s) {
+      ChainVec q = pandaReady(), qd(7);
+      for (int i = 0; i < 7; ++i) {
+        q[i] += 0.3 * u(rng);
+        qd[i] = 0.5 * u(rng);
+      }
+      ChainData k = makeChainData(arm);
+      chainKinematics(arm, k, q);
+      ChainTarget target;
+      target.position = k.tool_p + 0.2 * Vec3(u(rng), u(rng), u(rng)).normalized();
+      if (pose)
+        target.orientation = ChainOrientationTarget{
+            Eigen::AngleAxisd(0.8, Vec3(u(rng), u(rng), u(rng)).normalized()).toRotationMatrix() *
+                k.tool_R,
+            Vec3::Zero(), Vec3::Zero()};
+      p.saturation = Saturation::rescale;
+      chainImpedanceTorque(arm, p, c, q, qd, target);
+      ASSERT_EQ(c.lambda2, 0.0) << "not near a singularity";
+      ASSERT_EQ(c.pose_task, pose);
+      if (c.bias_saturated) continue;  // (counted below: most samples are not)
+      for (int i = 0; i < 7; ++i) ASSERT_LE(std::abs(c.tau[i]), arm.joints[i].effort_limit);
+      const Eigen::VectorXd F = pose ? Eigen::VectorXd(c.pose.F) : Eigen::VectorXd(c.F);
+      const Eigen::VectorXd acc = taskAcceleration(arm, plant, q, qd, c.tau, pose);
+      EXPECT_LT((acc - c.scale * F).norm(), 1e-9 * (1.0 + F.norm())) << "sample " << s;
+      if (!c.rescaled) continue;
+      ++rescaled;
+      EXPECT_GT(c.scale, 0.0);
+      EXPECT_LT(c.scale, 1.0);
+      worst_rescaled = std::max(worst_rescaled, angleBetween(acc, F));
+      // the same command clipped joint by joint
+      p.saturation = Saturation::none;
+      chainImpedanceTorque(arm, p, c, q, qd, target);
+      ASSERT_TRUE(c.clipped);
+      clip_angles.push_back(angleBetween(taskAcceleration(arm, plant, q, qd, c.tau, pose), F));
+    }
+    ASSERT_GE(rescaled, 40) << "pose " << pose << ": the limits must bind in most samples";
+    EXPECT_LT(worst_rescaled, 1e-8) << "pose " << pose;
+    std::sort(clip_angles.begin(), clip_angles.end());
+    // clipping turns the command: by more than 0.05 rad in most samples
+    EXPECT_GT(clip_angles[clip_angles.size() / 2], 0.05) << "pose " << pose;
+  }
+}
+
+// Within the limits rescaling changes nothing: the torque is the clip mode's (to rounding).
+TEST(ChainImpedance, RescalingWithinTheLimitsIsTheUnscaledTorque) {
+  const Chain arm = loadBundledArm("panda");
+  ChainImpedanceParams p;
+  ChainImpedanceData c = makeChainImpedanceData(arm);
+  ChainTarget t;
+  t.position = Vec3(0.4, 0.1, 0.5);
+  t.orientation = ChainOrientationTarget{rotationFromRpy(Vec3(kPi, 0.0, 0.3)), Vec3::Zero(),
+                                         Vec3::Zero()};
+  const ChainVec q = pandaReady(), qd = ChainVec::Constant(7, 0.2);
+  chainImpedanceTorque(arm, p, c, q, qd, t);
+  ASSERT_FALSE(c.clipped);
+  const ChainVec clip = c.tau;
+  p.saturation = Saturation::rescale;
+  chainImpedanceTorque(arm, p, c, q, qd, t);
+  EXPECT_FALSE(c.rescaled);
+  EXPECT_FALSE(c.bias_saturated);
+  EXPECT_EQ(c.scale, 1.0);
+  EXPECT_LT((c.tau - clip).norm(), 1e-12 * clip.norm());
+}
+
+// Gravity alone beyond a limit: α = 0, the torque clipped to the limits and `bias_saturated`.
+TEST(ChainImpedance, RescalingReportsABiasThatAloneBreaksALimit) {
+  const Chain arm = weakPanda(0.1);  // joint 2: 8.7 N m, below the gravity torque here
+  ChainImpedanceParams p;
+  p.saturation = Saturation::rescale;
+  ChainImpedanceData c = makeChainImpedanceData(arm);
+  ChainVec q = pandaReady();
+  q[1] = 0.6;  // the upper arm leaning forward
+  ChainTarget t;
+  t.position = Vec3(0.5, 0.0, 0.4);
+  chainImpedanceTorque(arm, p, c, q, ChainVec::Zero(7), t);
+  ASSERT_GT(std::abs(c.tau_bias[1]), arm.joints[1].effort_limit);
+  EXPECT_TRUE(c.bias_saturated);
+  EXPECT_TRUE(c.rescaled);
+  EXPECT_EQ(c.scale, 0.0);
+  for (int i = 0; i < 7; ++i) EXPECT_LE(std::abs(c.tau[i]), arm.joints[i].effort_limit);
+}
+
 TEST(ChainImpedance, AllocatesNothing) {
   const Chain arm = loadBundledArm("panda");
   ChainImpedanceData c = makeChainImpedanceData(arm);
@@ -215,6 +351,24 @@ TEST(ChainImpedance, AllocatesNothing) {
   });
   EXPECT_EQ(n, 0u);
   EXPECT_TRUE(c.tau.allFinite());
+  // Cartesian Rescaling, binding (a weak Panda), on the 3-D and the 6-D task, and with an extra
+  // torque (the repulsion's place)
+  const Chain weak = weakPanda(0.3);
+  ChainImpedanceData w = makeChainImpedanceData(weak);
+  p.saturation = Saturation::rescale;
+  p.stiffness = 100.0;
+  ChainTarget pose = t;
+  pose.orientation = ChainOrientationTarget{rotationFromRpy(Vec3(kPi, 0.0, 0.3)), Vec3::Zero(),
+                                            Vec3::Zero()};
+  const ChainVec extra = ChainVec::Constant(7, 0.5);
+  ChainVec tau = ChainVec::Zero(7);
+  const std::size_t m = testsupport::countAllocations([&] {
+    for (int k = 0; k < 10; ++k) chainImpedanceTorque(weak, p, w, q, qd, k % 2 ? t : pose);
+    chainRescaleTorque(w, extra, tau);
+  });
+  EXPECT_EQ(m, 0u);
+  EXPECT_TRUE(w.rescaled);
+  EXPECT_TRUE(tau.allFinite());
 }
 
 }  // namespace

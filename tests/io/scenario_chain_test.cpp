@@ -111,6 +111,20 @@ TEST(ScenarioChain, EveryChainKeyIsRead) {
   EXPECT_NEAR(s.chain->bodies[6].mass - plain.chain->bodies[6].mass, 0.5, 1e-12);
 }
 
+// Cartesian Rescaling: the thesis arms' key, for arms from files too (default none).
+TEST(ScenarioChain, SaturationRescaleIsRead) {
+  const ChainScenario plain = chainOf(parseScenario(std::string(kPanda) + kTarget, "p.yaml"));
+  EXPECT_EQ(plain.controller.saturation, Saturation::none);
+  const ChainScenario none = chainOf(parseScenario(
+      std::string(kPanda) + kTarget + "controller: {saturation: none}\n", "n.yaml"));
+  EXPECT_EQ(none.controller.saturation, Saturation::none);
+  const ChainScenario s = chainOf(parseScenario(
+      std::string(kPanda) + "target: {position: [0.45, 0.15, 0.40], orientation: {rpy: [3.14159, 0, 0]}}\n"
+                            "controller: {stiffness: 9, saturation: rescale}\n", "r.yaml"));
+  EXPECT_EQ(s.controller.saturation, Saturation::rescale);
+  EXPECT_EQ(s.controller.stiffness, 9.0);
+}
+
 TEST(ScenarioChain, AQuaternionIsNormalised) {
   const ChainScenario s = chainOf(parseScenario(
       std::string(kPanda) + "target: {position: [0.45, 0.15, 0.40], "
@@ -227,7 +241,10 @@ TEST(ScenarioChain, BadController) {
   expectError(p + "controller: {repulsion: {gain: 3000, range: 0.05}, navigation: {gain: 1, "
                   "trap_time: 0}}\n",
               "controller.navigation.trap_time", "> 0");
-  expectError(p + "controller: {saturation: rescale}\n", "controller.saturation", "not available");
+  expectError(p + "controller: {saturation: clip}\n", "controller.saturation",
+              "must be one of none | rescale");
+  expectError(p + "controller: {singularity: {threshold: 0.01}}\n", "controller.singularity",
+              "not available");
   expectError(p + "controller: {type: joint_pd}\n", "controller.type", "impedance controller only");
   expectError(p + "controller: {compensation: {inertia: 2}}\n", "controller.compensation.inertia",
               "not available");

@@ -16,6 +16,12 @@
 // the null-space motion of a redundant arm is damped (it would drift otherwise).
 // Joint-limit dampers (thesis 3.3.1): a joint outside its limits gets −Kq q̇_i on top.
 // Torque clipping: every τ_i is clipped to the joint's effort limit (the actuators could not do more).
+// Cartesian Rescaling (saturation = rescale, rescaling.hpp; thesis 3.4) instead: the torque is
+//   τ = τ0 + α a,  τ0 = C q̇ + G − Jᵀ Λ J̇ q̇ + τ_limits  (does not scale),
+//                  a  = Jᵀ Λ F + τ_null                 (the command; the caller adds repulsion)
+// with the largest α ∈ [0, 1] that keeps every joint within its effort limit, so that with the
+// exact model the tool's [ẍ; ω̇] = α F keeps the direction of the whole (3-D or 6-D) command
+// (J M⁻¹ τ_null = 0). When τ0 alone breaks a limit, α = 0 and the torque is clipped.
 // Pose targets: when the target has an orientation the task is the full 6-D pose
 // (chain_pose_impedance.hpp: F gets the orientation part Ko e_R + Bo (ω_d − ω) + ω̇_d, Λ is the
 // 6 x 6 (J6 M⁻¹ J6ᵀ)⁻¹, J̄ and P are those of J6); the null space, the joint-limit dampers and
@@ -28,6 +34,7 @@
 #include <Eigen/Dense>
 
 #include "impnav/control/chain_pose_impedance.hpp"
+#include "impnav/control/params.hpp"
 #include "impnav/model/chain.hpp"
 
 namespace impnav {
@@ -47,6 +54,7 @@ struct ChainImpedanceParams {
   bool gravity = true;                // compensate G
   bool coriolis = true;               // compensate C q̇ and the J̇ q̇ term
   bool clip = true;                   // clip τ to the joints' effort limits
+  Saturation saturation = Saturation::none;  // rescale: Cartesian Rescaling instead of the clip
 };
 
 struct ChainTarget {
@@ -69,10 +77,19 @@ struct ChainImpedanceData {
   ChainMat P;                         // null-space projector I − Jᵀ J̄ᵀ (or of J6) (n x n)
   ChainPoseData pose;                 // the 6-D task's terms (target with an orientation)
   bool pose_task = false;             // the last step was a 6-D pose task
-  ChainVec tau_task, tau_null, tau_limits, tau;  // the parts and the total (clipped) [N m]
+  // The parts and the total (clipped or rescaled) [N m] (n each): τ = τ_task + τ_bias + τ_null +
+  // τ_limits, with τ_task = Jᵀ Λ (F − J̇ q̇) and τ_bias the compensation C q̇ + G (as compensated).
+  ChainVec tau_task, tau_bias, tau_null, tau_limits, tau;
+  // With saturation = rescale: τ_force = Jᵀ Λ F (J6 for a pose task), τ_fixed = τ0, the part that
+  // does not scale (τ_task − τ_force + τ_bias + τ_limits); τ = τ_fixed + scale (τ_force + τ_null).
+  ChainVec tau_force, tau_fixed;
+  ChainVec effort_limit;              // the joints' effort limits (n) [N m] or [N]
   ChainVec scratch;
   bool limits_active = false;         // a joint-limit damper acted
   bool clipped = false;               // a torque was clipped
+  double scale = 1.0;                 // α of the last step's rescaling (1 without)
+  bool rescaled = false;              // α < 1
+  bool bias_saturated = false;        // τ_fixed alone broke a limit (then clipped)
   bool singular = false;              // near a singularity: Λ was damped (lambda2 > 0)
 };
 
@@ -82,5 +99,11 @@ ChainImpedanceData makeChainImpedanceData(const Chain& model);
 void chainImpedanceTorque(const Chain& model, const ChainImpedanceParams& params,
                           ChainImpedanceData& data, const ChainVec& q, const ChainVec& qd,
                           const ChainTarget& target);
+
+// Cartesian Rescaling of the last chainImpedanceTorque (saturation = rescale) with `extra` (n:
+// torques that scale with the command, e.g. the whole-arm repulsion) added to the force part:
+// writes `tau` = τ_fixed + α (τ_force + τ_null + extra) within the effort limits and data.scale,
+// data.rescaled, data.bias_saturated. Allocates nothing.
+void chainRescaleTorque(ChainImpedanceData& data, const ChainVec& extra, ChainVec& tau);
 
 }  // namespace impnav

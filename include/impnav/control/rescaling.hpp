@@ -9,28 +9,40 @@
 // changes. When even α = 0 breaks a limit (|τ0_i| > τmax_i: gravity alone is too heavy), the
 // torque is clipped and the result says so. The thesis iterates joint by joint; the closed form
 // gives the same fixed point in one pass, for any number of saturating joints.
+//
+// One algorithm for every arm: the vector type V is the thesis arms' fixed-size Vec<N> or a chain
+// arm's ChainVec (dynamic size, bounded storage: no heap). For a chain arm (chain_impedance.hpp)
+// a is the 6-D (or 3-D) task's Jᵀ Λ F with the null-space and repulsion torques, τ0 the bias
+// compensation C q̇ + G − Jᵀ Λ J̇ q̇ and the joint-limit dampers, so the tool's commanded
+// acceleration [ẍ; ω̇] keeps its direction.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Dense>
+
 #include "impnav/core/types.hpp"
 
 namespace impnav {
 
-template <int N>
-struct RescaleResult {
-  Vec<N> tau;            // torque within the limits [N m]
+template <class V>  // an Eigen column vector of doubles
+struct BasicRescaleResult {
+  V tau;                 // torque within the limits [N m]
   double scale = 1.0;    // α applied to the force part
   bool rescaled = false; // α < 1
   bool bias_saturated = false;  // τ0 alone broke a limit; clipped
 };
 
 template <int N>
-RescaleResult<N> rescaleTorque(const Vec<N>& tau0, const Vec<N>& a, const Vec<N>& tau_max) {
-  RescaleResult<N> r;
+using RescaleResult = BasicRescaleResult<Vec<N>>;
+
+// τ0 (bias part), a (force part) and τmax (limits, > 0, may be infinite) of one size.
+template <class V>
+BasicRescaleResult<V> rescaleTorque(const V& tau0, const V& a, const V& tau_max) {
+  BasicRescaleResult<V> r;
   double alpha = 1.0;
-  for (int i = 0; i < N; ++i) {
+  for (Eigen::Index i = 0; i < tau0.size(); ++i) {
     if (std::abs(tau0[i]) > tau_max[i]) {
       r.bias_saturated = true;
       alpha = 0.0;
@@ -45,6 +57,12 @@ RescaleResult<N> rescaleTorque(const Vec<N>& tau0, const Vec<N>& a, const Vec<N>
   r.rescaled = alpha < 1.0;
   r.tau = (tau0 + alpha * a).cwiseMax(-tau_max).cwiseMin(tau_max);
   return r;
+}
+
+// The thesis arms' form (rescaleTorque<N>(...)): the same function on Vec<N>.
+template <int N>
+RescaleResult<N> rescaleTorque(const Vec<N>& tau0, const Vec<N>& a, const Vec<N>& tau_max) {
+  return rescaleTorque<Vec<N>>(tau0, a, tau_max);
 }
 
 }  // namespace impnav
