@@ -9,6 +9,9 @@
 //   BM_ArmRepulsion_panda_boxes/N  the repulsion alone against N such boxes (cost vs obstacles)
 //   BM_ArmRepulsion_panda_far/N    N boxes all 10–60 cm from the arm, beyond R (broad phase only)
 //   BM_ArmRepulsion_panda_shapes/S the first S of the Panda's shapes, 10 boxes (cost vs shapes)
+//   BM_ControlStep_ur5e_self       the whole step of the bundled UR5e (capsules and wrist 3's
+//                                  cylinder), self-collision only (no obstacle)
+//   BM_ControlStep_ur5e_10cylinders the same among 10 cylinders near the arm (2–4 cm from a link)
 //
 // The boxes are placed once, from a fixed seed: each beside a random link capsule, on a random
 // side, 2–4 cm from it, random size and orientation. Setup checks that every box is in range of
@@ -39,10 +42,22 @@ ChainVec pandaQd() {
   return qd;
 }
 
-// n boxes, each at `gap` in [lo, hi] from a random moving link shape of the arm at q, and farther
-// than `others` from every shape.
+ChainVec ur5eQ() {
+  ChainVec q(6);
+  q << 0.2, -1.2, 1.4, -1.6, -1.5, 0.3;
+  return q;
+}
+ChainVec ur5eQd() {
+  ChainVec qd(6);
+  qd << 0.3, -0.2, 0.4, 0.1, -0.5, 0.2;
+  return qd;
+}
+
+// n boxes (or cylinders), each at `gap` in [lo, hi] from a random moving link shape of the arm
+// at q, and farther than `others` from every shape.
 std::vector<geometry::MovingShape> boxesNear(const Chain& arm, const ChainVec& q, int n, double lo,
-                                             double hi, double others, unsigned seed = 11) {
+                                             double hi, double others, unsigned seed = 11,
+                                             bool cylinders = false) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   ChainData kin = makeChainData(arm);
@@ -65,12 +80,25 @@ std::vector<geometry::MovingShape> boxesNear(const Chain& arm, const ChainVec& q
       (geometry::signedDistance(link, b).distance < gap ? a : z) = mid;
     }
     b.center = c + z * dir;
+    geometry::Shape ob = b;
+    if (cylinders) {  // the same placement for a cylinder of the box's footprint
+      geometry::Cylinder cyl{c, b.rotation.col(0), 0.5 * b.size.x(), 0.25 * b.size.y()};
+      a = 0.0;
+      z = 2.0;
+      for (int it = 0; it < 100; ++it) {
+        const double mid = 0.5 * (a + z);
+        cyl.center = c + mid * dir;
+        (geometry::signedDistance(link, cyl).distance < gap ? a : z) = mid;
+      }
+      cyl.center = c + z * dir;
+      ob = cyl;
+    }
     // keep it only if it does not touch another shape
     bool clear = true;
     for (const ChainShape& t : arm.shapes)
-      clear = clear && geometry::signedDistance(geometry::posed(linkShapeOf(t), bodyPose(kin, t.body)), b)
+      clear = clear && geometry::signedDistance(geometry::posed(linkShapeOf(t), bodyPose(kin, t.body)), ob)
                                .distance > others;
-    if (clear) out.push_back({b, Vec3::Zero()});
+    if (clear) out.push_back({ob, Vec3::Zero()});
   }
   return out;
 }
@@ -84,8 +112,8 @@ ArmRepulsionParams benchParams() {
 
 // The whole control step of `arm` among `obs` (at least `min_pairs` pairs in range at setup).
 void controlStep(benchmark::State& state, const Chain& arm,
-                 const std::vector<geometry::MovingShape>& obs, std::size_t min_pairs) {
-  const ChainVec q = pandaQ(), qd = pandaQd();
+                 const std::vector<geometry::MovingShape>& obs, std::size_t min_pairs,
+                 const ChainVec& q = pandaQ(), const ChainVec& qd = pandaQd()) {
   const ArmRepulsionModel model = makeArmRepulsionModel(arm, obs.size());
   ArmRepulsionData rep = makeArmRepulsionData(arm, model);
   ChainImpedanceData imp = makeChainImpedanceData(arm);
@@ -96,7 +124,7 @@ void controlStep(benchmark::State& state, const Chain& arm,
   chainImpedanceTorque(arm, ip, imp, q, qd, target);
   armRepulsionTorque(arm, model, p, rep, imp.model, qd, obs, 0.0);
   if (rep.contact_count < min_pairs) state.SkipWithError("fewer pairs in range than expected");
-  ChainVec tau(7);
+  ChainVec tau(arm.dof);
   for (auto _ : state) {
     benchmark::DoNotOptimize(q);
     chainImpedanceTorque(arm, ip, imp, q, qd, target);
@@ -131,6 +159,21 @@ void BM_ControlStep_panda_shapes(benchmark::State& state) {
   controlStep(state, arm, obs, 1);
 }
 BENCHMARK(BM_ControlStep_panda_shapes)->Arg(3)->Arg(6)->Arg(9)->Arg(12);
+
+// The UR5e: its wrist 3 is a cylinder, so its self pairs with the other links' capsules and the
+// cylinder obstacles are capsule–cylinder pairs.
+void BM_ControlStep_ur5e_self(benchmark::State& state) {
+  const Chain arm = loadBundledArm("ur5e");
+  controlStep(state, arm, {}, 0, ur5eQ(), ur5eQd());
+}
+BENCHMARK(BM_ControlStep_ur5e_self);
+
+void BM_ControlStep_ur5e_10cylinders(benchmark::State& state) {
+  const Chain arm = loadBundledArm("ur5e");
+  controlStep(state, arm, boxesNear(arm, ur5eQ(), 10, 0.02, 0.04, 0.01, 11, true), 10, ur5eQ(),
+              ur5eQd());
+}
+BENCHMARK(BM_ControlStep_ur5e_10cylinders);
 
 void repulsionOnly(benchmark::State& state, const Chain& arm,
                    const std::vector<geometry::MovingShape>& obs, bool expect_contacts) {

@@ -6,8 +6,11 @@
 //   a point core against a box or a cylinder (sphere–box, sphere–cylinder), inside included;
 //   any shape against a half-space: its support point along −normal;
 //   a capsule against a box when its core segment misses the box (the convex piecewise-quadratic
-//   squared distance along the segment, minimized piece by piece).
-// Everything else (capsule–box with the segment meeting the box, capsule–cylinder, box–box,
+//   squared distance along the segment, minimized piece by piece);
+//   a capsule against a cylinder when its core segment misses the cylinder (the convex signed
+//   distance along the segment: side and cap minima in closed form, a rim minimum as the root of
+//   its monotone slope, bracketed).
+// Everything else (capsule–box and capsule–cylinder with the segment meeting the shape, box–box,
 // box–cylinder, cylinder–cylinder) runs GJK/EPA on the cores.
 #include "impnav/geometry/distance.hpp"
 
@@ -229,6 +232,101 @@ DistanceResult pointCylinder(const Vec3& p, const Cylinder& cyl) {
   return r;
 }
 
+// A segment p0–p1 (as A) against a cylinder (as B) when the segment misses the solid cylinder:
+// fills r (segment point, cylinder point, gap > 0, normal) and returns true; false when the
+// segment touches or enters it (then GJK/EPA answers). Exact to rounding.
+//
+// f(t) = sdf(p0 + t (p1 − p0)) is convex (the signed distance of a convex set is), and C¹ where
+// positive, with f'(t) = −normal · (p1 − p0) (pointCylinder's normal points from the point toward
+// the cylinder). Outside the cylinder f ≥ ρ − r (ρ: distance to the axis line; the infinite
+// cylinder contains the finite one) and f ≥ |z| − h/2 (the slab between the caps does). So:
+//   1. the minimizer t_s of ρ(t) over [0, 1] (segment against the axis line, a quadratic): if the
+//      cylinder's closest point to p(t_s) is on the side, f(t_s) = ρ(t_s) − r = min ρ − r <= f:
+//      the global minimum;
+//   2. the minimizer t_c of |z(t)| (linear): if the closest point to p(t_c) is on a cap's face,
+//      f(t_c) = |z(t_c)| − h/2 = min |z| − h/2 <= f: the global minimum;
+//   3. else the minimum is on a rim (or the segment enters the cylinder): the root of the
+//      monotone f' on [0, 1], bracketed (f'(lo) < 0 < f'(hi)) and found by regula falsi with the
+//      Illinois modification, falling back to bisection when a step does not shrink the
+//      bracket by half, to a bracket of 1e-15 (at most 200 steps: f' is continuous and
+//      monotone, so the bracket always holds the root).
+bool segmentCylinderApart(const Vec3& p0, const Vec3& p1, const Cylinder& cyl, DistanceResult& r) {
+  const Vec3 u = p1 - p0;
+  const Vec3 w0 = p0 - cyl.center;
+  const double hh = 0.5 * cyl.height;
+  auto at = [&](double t) { return pointCylinder(p0 + t * u, cyl); };
+  auto accept = [&](double t, const DistanceResult& d) {
+    if (!(d.distance > 0.0)) return false;
+    r = d;
+    r.point_a = p0 + t * u;
+    return true;
+  };
+  // 1. the side: ρ(t)² = |w + t v|², w, v the parts of w0, u across the axis
+  const Vec3 w = w0 - w0.dot(cyl.axis) * cyl.axis, v = u - u.dot(cyl.axis) * cyl.axis;
+  const double vv = v.squaredNorm();
+  const double zu = u.dot(cyl.axis), z0 = w0.dot(cyl.axis);
+  {
+    const double t = vv > 0.0 ? std::clamp(-w.dot(v) / vv, 0.0, 1.0)
+                              : (zu != 0.0 ? std::clamp(-z0 / zu, 0.0, 1.0) : 0.0);
+    const Vec3 x = w0 + t * u;
+    const double z = x.dot(cyl.axis);
+    if (std::abs(z) <= hh && (x - z * cyl.axis).norm() > cyl.radius) return accept(t, at(t));
+  }
+  // 2. the caps: z(t) = z0 + t zu
+  {
+    const double t = zu != 0.0 ? std::clamp(-z0 / zu, 0.0, 1.0) : 0.0;
+    const Vec3 x = w0 + t * u;
+    const double z = x.dot(cyl.axis);
+    if (std::abs(z) > hh && (x - z * cyl.axis).norm() <= cyl.radius) return accept(t, at(t));
+  }
+  // 3. a rim: the root of f' (f' >= 0 at 0 or <= 0 at 1: an end point)
+  auto slope = [&](const DistanceResult& d) { return -d.normal.dot(u); };
+  const double ulen = u.norm();
+  DistanceResult dl = at(0.0), dh = at(1.0);
+  if (!(dl.distance > 0.0) || !(dh.distance > 0.0)) return false;
+  double lo = 0.0, hi = 1.0, sl = slope(dl), sh = slope(dh);
+  if (sl >= 0.0) return accept(0.0, dl);
+  if (sh <= 0.0) return accept(1.0, dh);
+  int side = 0;  // which end was kept last (Illinois)
+  for (int k = 0; k < 200 && hi - lo > 1e-15; ++k) {
+    double t = lo - sl * (hi - lo) / (sh - sl);
+    const double width = hi - lo;
+    if (!(t > lo && t < hi)) t = 0.5 * (lo + hi);
+    const DistanceResult d = at(t);
+    if (!(d.distance > 0.0)) return false;  // the segment enters the cylinder
+    const double st = slope(d);
+    if (std::abs(st) <= 1e-13 * ulen) return accept(t, d);  // f(t) − min f <= 1e-13 m · |u|/m
+    if (st < 0.0) {
+      lo = t;
+      sl = st;
+      if (side == -1) sh *= 0.5;
+      side = -1;
+    } else {
+      hi = t;
+      sh = st;
+      if (side == 1) sl *= 0.5;
+      side = 1;
+    }
+    if (hi - lo > 0.5 * width) {  // slow: bisect once
+      const double m = 0.5 * (lo + hi);
+      const DistanceResult dm = at(m);
+      if (!(dm.distance > 0.0)) return false;
+      const double sm = slope(dm);
+      if (sm == 0.0) return accept(m, dm);
+      if (sm < 0.0) {
+        lo = m;
+        sl = sm;
+      } else {
+        hi = m;
+        sh = sm;
+      }
+      side = 0;
+    }
+  }
+  const double t = 0.5 * (lo + hi);
+  return accept(t, at(t));
+}
+
 // Any non-half-space shape (as A) against a half-space (as B).
 DistanceResult againstHalfSpace(const Core& k, const HalfSpace& h) {
   const Vec3 s = detail::support(k, -h.normal) - k.margin * h.normal;
@@ -296,6 +394,11 @@ DistanceResult ordered(const Shape& a, const Shape& b) {
     const Capsule& c = std::get<Capsule>(a);
     DistanceResult r;
     if (segmentBoxApart(c.a, c.b, std::get<Box>(b), r)) return addMargins(r, c.radius, 0.0);
+  }
+  if (ka == ShapeKind::capsule && kb == ShapeKind::cylinder) {
+    const Capsule& c = std::get<Capsule>(a);
+    DistanceResult r;
+    if (segmentCylinderApart(c.a, c.b, std::get<Cylinder>(b), r)) return addMargins(r, c.radius, 0.0);
   }
   const Core ca = detail::coreOf(a), cb = detail::coreOf(b);
   return addMargins(detail::coreDistance(ca, cb), ca.margin, cb.margin);

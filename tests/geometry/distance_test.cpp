@@ -9,8 +9,9 @@
 //    with point_b − point_a = distance·normal. Together: a feasible pair and a separating
 //    direction at the same value, i.e. the exact answer, apart or penetrating.
 //    Tolerance 1e-9 m for the closed forms and the polytope pairs (capsule–box, box–box), whose
-//    GJK/EPA terminate exactly. Pairs with a cylinder on the GJK/EPA path (capsule–, box–,
-//    cylinder–cylinder) converge on a curved surface: they stop at a relative gap of 1e-10 or when
+//    GJK/EPA terminate exactly. Pairs with a cylinder on the GJK/EPA path (capsule– when the
+//    capsule's segment meets the cylinder, box–, cylinder–cylinder) converge on a curved surface
+//    (capsule–cylinder with the segment apart is exact: CapsuleCylinder.* below): they stop at a relative gap of 1e-10 or when
 //    rounding stalls them (cap-to-face contacts converge slowly). For them at least 95 % of the
 //    pairs must meet 1e-9 m and every pair kCurvedTolerance = 2e-4 m (measured worst 1.1e-4 m,
 //    docs/geometry.md; this is the known limit of the method, not FCL's).
@@ -238,6 +239,62 @@ TEST_P(DistancePair, AllocatesNothing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Geometry, DistancePair, testing::ValuesIn(allPairs()), caseName);
+
+// Capsule–cylinder where the capsule's core segment misses the cylinder: the closed form (side
+// and cap minima) or the bracketed root of the convex distance's slope along the segment
+// (distance.cpp, segmentCylinderApart), not GJK. On 10,000 random pairs whose cores are apart
+// (the capsules' radii make some of them touch and penetrate), and on each pair moved to touch:
+// the certificate (witnesses on the surfaces, difference = distance·normal, the normal's support
+// gap = the distance, no random direction separating better) at 1e-12 m like the closed forms
+// (measured worst 2.4e-14 m);
+// FCL's distance (GJK, libccd at tolerance 1e-12: ~1e-7 accurate on curved pairs) at 1e-6 m; and
+// FCL's witness pair, where on the surfaces, never closer than ours (+1e-11: ours is the
+// minimum). The GJK path it replaces met 1e-9 on 95 % of such pairs and 2e-4 m on every one.
+TEST(CapsuleCylinder, ExactWhereTheCoreSegmentMissesTheCylinder) {
+  ShapeSampler rnd(impnav::testsupport::testSeed() + 4242);
+  int pairs = 0, touching = 0, penetrating = 0, compared = 0;
+  double worst_cert = 0.0, worst_fcl = 0.0, worst_upper = -1.0, worst_touch = 0.0;
+  for (int k = 0; pairs < kPairsPerCase && k < 10 * kPairsPerCase; ++k) {
+    const Shape a = rnd.shape(ShapeKind::capsule);
+    const Shape b = rnd.shape(ShapeKind::cylinder);
+    const double radius = std::get<Capsule>(a).radius;
+    const DistanceResult r = signedDistance(a, b);
+    if (!(r.distance + radius > 1e-9)) continue;  // the core segment meets the cylinder: GJK/EPA
+    ++pairs;
+    penetrating += r.distance < 0.0;
+    worst_cert = std::max(worst_cert, expectConsistent(a, b, r, 1e-12, "capsule-cylinder", k));
+    for (int q = 0; q < 8; ++q) {
+      const double better = gap(a, b, rnd.unit()) - r.distance;
+      EXPECT_LE(better, 1e-12) << "a direction separates better #" << k;
+      worst_cert = std::max(worst_cert, better);
+    }
+    EXPECT_NEAR(signedDistance(b, a).distance, r.distance, 1e-15) << "swapped #" << k;
+    if (r.distance > 1e-6) {
+      ++compared;
+      const testsupport::FclDistance f = testsupport::fclDistance(a, b, false, 1e-12);
+      worst_fcl = std::max(worst_fcl, std::abs(f.distance - r.distance));
+      EXPECT_NEAR(f.distance, r.distance, 1e-6) << "FCL distance #" << k;
+      if (std::abs(pointSdf(a, f.point_a)) < 1e-12 && std::abs(pointSdf(b, f.point_b)) < 1e-12) {
+        worst_upper = std::max(worst_upper, r.distance - (f.point_b - f.point_a).norm());
+        EXPECT_LE(r.distance, (f.point_b - f.point_a).norm() + 1e-11) << "FCL pair closer #" << k;
+      }
+    }
+    // moved to touch: B along −distance·normal (still on the exact path: the cores stay apart)
+    const Shape bt = translated(b, -r.distance * r.normal);
+    const DistanceResult rt = signedDistance(a, bt);
+    ++touching;
+    worst_touch = std::max(worst_touch, std::abs(rt.distance));
+    EXPECT_NEAR(rt.distance, 0.0, 1e-12) << "touching #" << k;
+    worst_cert = std::max(worst_cert, expectConsistent(a, bt, rt, 1e-12, "touching", k));
+  }
+  EXPECT_EQ(pairs, kPairsPerCase);
+  EXPECT_GT(penetrating, kPairsPerCase / 100);
+  EXPECT_GT(compared, kPairsPerCase / 2);
+  std::printf("[geometry] capsule-cylinder, core segment apart: %d pairs (%d capsules penetrating), "
+              "%d touching | certificate worst %.1e | |ours-FCL| worst %.1e over %d | ours - FCL "
+              "pair %.1e | touch %.1e\n",
+              pairs, penetrating, touching, worst_cert, worst_fcl, compared, worst_upper, worst_touch);
+}
 
 }  // namespace
 }  // namespace impnav::geometry
