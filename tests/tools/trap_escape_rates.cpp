@@ -8,6 +8,7 @@
 //
 //   cmake --build --preset ci --target impnav_trap_escape_rates
 //   build/ci/tests/impnav_trap_escape_rates [SEEDS=50] [FIRST=0] [ARMS=panda,elbow3] [FAMILIES=all]
+//     [SATURATION=none]   (none | rescale: controller.saturation of every run, docs/schemes.md)
 //   build/ci/tests/impnav_trap_escape_rates --yaml DIR ARM FAMILY SEED   (the scene as two
 //     scenario files, DIR/<name>_escape.yaml and DIR/<name>_plain.yaml, for `impnav run`)
 #include <algorithm>
@@ -143,6 +144,16 @@ int main(int argc, char** argv) {
     for (const std::string& w : split(argv[4])) families.push_back(trapFamilyFrom(w));
   else
     for (int i = 0; i < kTrapFamilyCount; ++i) families.push_back(static_cast<TrapFamily>(i));
+  if (argc > 5 && std::string(argv[5]) != "none" && std::string(argv[5]) != "rescale") {
+    std::fprintf(stderr, "SATURATION must be none or rescale, got %s\n", argv[5]);
+    return 2;
+  }
+  const Saturation saturation =
+      argc > 5 && std::string(argv[5]) == "rescale" ? Saturation::rescale : Saturation::none;
+  const auto withSaturation = [&](ChainScenario s) {
+    s.controller.saturation = saturation;
+    return s;
+  };
 
   std::printf("| arm | family | scenes | without escape: trapped (detected, not reached) | "
               "with: reached untouched | with: reached | with: collided (FCL) | "
@@ -163,10 +174,10 @@ int main(int argc, char** argv) {
           continue;
         }
         ++made;
-        const Judged plain = judge(withEscape(sc.scenario, false), false);
+        const Judged plain = judge(withSaturation(withEscape(sc.scenario, false)), false);
         const bool was_trapped = plain.trap && !plain.reached;
         trapped += was_trapped;
-        const Judged esc = judge(withEscape(sc.scenario, true), true);
+        const Judged esc = judge(withSaturation(withEscape(sc.scenario, true)), true);
         const bool clear = esc.clearance > 0.0 && esc.self > 0.0;
         reached += esc.reached;
         collided += !clear;
