@@ -42,23 +42,6 @@ void plantAcceleration(const Chain& chain, ChainData& data, const ChainVec& q, c
   qdd = data.qdd;
 }
 
-bool applyStops(const Chain& chain, ChainVec& q, ChainVec& qd) {
-  bool stopped = false;
-  for (int i = 0; i < chain.dof; ++i) {
-    const ChainJoint& j = chain.joints[i];
-    if (q[i] > j.q_max) {
-      q[i] = j.q_max;
-      if (qd[i] > 0.0) qd[i] = 0.0;
-      stopped = true;
-    } else if (q[i] < j.q_min) {
-      q[i] = j.q_min;
-      if (qd[i] < 0.0) qd[i] = 0.0;
-      stopped = true;
-    }
-  }
-  return stopped;
-}
-
 // Trap detection and escape (control/arm_navigation.hpp), after the impedance and the repulsion
 // of this state: in a tool episode the impedance is evaluated again with the tool's navigation
 // force given as a target at rest, x + F_s / K (so its position force is F_s − B ẋ; the
@@ -79,6 +62,23 @@ void navigationStep(const ChainScenario& sc, ChainLoop& l, double t) {
 }
 
 }  // namespace
+
+bool applyJointStops(const Chain& chain, ChainVec& q, ChainVec& qd) {
+  bool stopped = false;
+  for (int i = 0; i < chain.dof; ++i) {
+    const ChainJoint& j = chain.joints[i];
+    if (q[i] > j.q_max) {
+      q[i] = j.q_max;
+      if (qd[i] > 0.0) qd[i] = 0.0;
+      stopped = true;
+    } else if (q[i] < j.q_min) {
+      q[i] = j.q_min;
+      if (qd[i] < 0.0) qd[i] = 0.0;
+      stopped = true;
+    }
+  }
+  return stopped;
+}
 
 ChainLoop makeChainLoop(const ChainScenario& sc) {
   const Chain& chain = *sc.chain;
@@ -340,7 +340,7 @@ RunMetrics simulate(const ChainScenario& sc, ChainTrajectorySink& sink, const Si
       m.error = RunError{k + 1, static_cast<double>(k + 1) * sc.dt, *fault};
       break;
     }
-    if (sc.joint_stops && applyStops(chain, loop.q, loop.qd)) ++m.joint_stop_steps;
+    if (sc.joint_stops && applyJointStops(chain, loop.q, loop.qd)) ++m.joint_stop_steps;
     if (progress && k % progress_every == 0)
       progress(static_cast<double>(k) / static_cast<double>(n_steps));
     if (options.stop && k % kStopPollSteps == 0 && options.stop()) {

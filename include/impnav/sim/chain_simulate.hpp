@@ -96,6 +96,10 @@ void chainControl(const ChainScenario& scenario, ChainLoop& loop, double t, Chai
 // state). Allocates nothing.
 void chainAdvance(const ChainScenario& scenario, ChainLoop& loop);
 
+// The joint stops simulate() applies after each step (with scenario.joint_stops): a joint past
+// its limit is put back on it and its rate toward the outside zeroed. True if one acted.
+bool applyJointStops(const Chain& chain, ChainVec& q, ChainVec& qd);
+
 // Runs the scenario, streaming each recorded row to `sink` (the first step, every
 // record_every-th, the last, and a failing step).
 RunMetrics simulate(const ChainScenario& scenario, ChainTrajectorySink& sink,
