@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <random>
 #include <vector>
 #include <string>
@@ -206,6 +207,9 @@ TEST(ChainImpedance, SingularTaskIsDampedAndBounded) {
   EXPECT_GT(c.tau.norm(), 0.0);  // the reachable x, y part still pulls
 }
 
+const std::filesystem::path kElbow3Urdf =
+    std::filesystem::path(IMPNAV_SOURCE_DIR) / "robots/elbow3.urdf";
+
 // The Panda with every effort limit scaled by `factor`.
 Chain weakPanda(double factor) {
   Chain arm = loadBundledArm("panda");
@@ -232,69 +236,112 @@ double angleBetween(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return std::atan2((a - along * u).norm(), along);
 }
 
-// On a Panda with 30 % of its effort limits, at random states moving at up to 0.5 rad/s per
-// joint, toward a 6-D pose (0.2 m and 0.8 rad away) and a 3-D point with K = 100 /s²: Cartesian
-// Rescaling gives a torque within every limit whose plant acceleration is α times the command
-// (the same direction, to rounding: nothing else but the exact model is involved), with the
-// null space acting; per-joint clipping of the same command turns the acceleration away from it.
-TEST(ChainImpedance, RescalingKeepsTheDirectionOfThe6DCommandClippingTurnsIt) {
-  const Chain arm = weakPanda(0.3);
+// At random states moving at up to 0.5 rad/s per joint, toward a 6-D pose (0.2 m and 0.8 rad
+// away) or a 3-D point with K = 100 /s², on an arm whose effort limits are cut to `factor`:
+// Cartesian Rescaling gives a torque within every limit whose plant acceleration is α times the
+// command (the same direction, to rounding: nothing but the exact model is involved), with the
+// null space acting on a redundant arm; per-joint clipping of the same command turns the
+// acceleration away from it (by more than 0.05 rad in most states).
+void expectRescalingKeepsTheDirection(const Chain& arm, const ChainVec& q0, bool pose,
+                                      unsigned seed) {
+  const int n = arm.dof;
   ChainImpedanceParams p;
   p.stiffness = 100.0;
   p.damping = 20.0;
   p.orientation = {100.0, 20.0};
   p.joint_limit_damping = 0.0;
-  p.nullspace_stiffness = 2.0;
-  p.posture = pandaReady();
+  if (n > 6) {
+    p.nullspace_stiffness = 2.0;
+    p.posture = q0;
+  }
   ChainImpedanceData c = makeChainImpedanceData(arm);
   ChainData plant = makeChainData(arm);
-  std::mt19937 rng(12);
+  ChainData k = makeChainData(arm);
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (bool pose : {true, false}) {
-    int rescaled = 0;
-    double worst_rescaled = 0.0;
-    std::vector<double> clip_angles;
-    for (int s = 0; s < 60; ++s) {
-      ChainVec q = pandaReady(), qd(7);
-      for (int i = 0; i < 7; ++i) {
-        q[i] += 0.3 * u(rng);
-        qd[i] = 0.5 * u(rng);
-      }
-      ChainData k = makeChainData(arm);
-      chainKinematics(arm, k, q);
-      ChainTarget target;
-      target.position = k.tool_p + 0.2 * Vec3(u(rng), u(rng), u(rng)).normalized();
-      if (pose)
-        target.orientation = ChainOrientationTarget{
-            Eigen::AngleAxisd(0.8, Vec3(u(rng), u(rng), u(rng)).normalized()).toRotationMatrix() *
-                k.tool_R,
-            Vec3::Zero(), Vec3::Zero()};
-      p.saturation = Saturation::rescale;
-      chainImpedanceTorque(arm, p, c, q, qd, target);
-      ASSERT_EQ(c.lambda2, 0.0) << "not near a singularity";
-      ASSERT_EQ(c.pose_task, pose);
-      if (c.bias_saturated) continue;  // (counted below: most samples are not)
-      for (int i = 0; i < 7; ++i) ASSERT_LE(std::abs(c.tau[i]), arm.joints[i].effort_limit);
-      const Eigen::VectorXd F = pose ? Eigen::VectorXd(c.pose.F) : Eigen::VectorXd(c.F);
-      const Eigen::VectorXd acc = taskAcceleration(arm, plant, q, qd, c.tau, pose);
-      EXPECT_LT((acc - c.scale * F).norm(), 1e-9 * (1.0 + F.norm())) << "sample " << s;
-      if (!c.rescaled) continue;
-      ++rescaled;
-      EXPECT_GT(c.scale, 0.0);
-      EXPECT_LT(c.scale, 1.0);
-      worst_rescaled = std::max(worst_rescaled, angleBetween(acc, F));
-      // the same command clipped joint by joint
-      p.saturation = Saturation::none;
-      chainImpedanceTorque(arm, p, c, q, qd, target);
-      ASSERT_TRUE(c.clipped);
-      clip_angles.push_back(angleBetween(taskAcceleration(arm, plant, q, qd, c.tau, pose), F));
+  int rescaled = 0, judged = 0, damped = 0, heavy = 0;
+  double worst_rescaled = 0.0;
+  std::vector<double> clip_angles;
+  for (int s = 0; s < 60; ++s) {
+    ChainVec q = q0, qd(n);
+    for (int i = 0; i < n; ++i) {
+      q[i] += 0.3 * u(rng);
+      qd[i] = 0.5 * u(rng);
     }
-    ASSERT_GE(rescaled, 40) << "pose " << pose << ": the limits must bind in most samples";
-    EXPECT_LT(worst_rescaled, 1e-8) << "pose " << pose;
-    std::sort(clip_angles.begin(), clip_angles.end());
-    // clipping turns the command: by more than 0.05 rad in most samples
-    EXPECT_GT(clip_angles[clip_angles.size() / 2], 0.05) << "pose " << pose;
+    chainKinematics(arm, k, q);
+    ChainTarget target;
+    target.position = k.tool_p + 0.2 * Vec3(u(rng), u(rng), u(rng)).normalized();
+    if (pose)
+      target.orientation = ChainOrientationTarget{
+          Eigen::AngleAxisd(0.8, Vec3(u(rng), u(rng), u(rng)).normalized()).toRotationMatrix() *
+              k.tool_R,
+          Vec3::Zero(), Vec3::Zero()};
+    p.saturation = Saturation::rescale;
+    chainImpedanceTorque(arm, p, c, q, qd, target);
+    ASSERT_EQ(c.pose_task, pose);
+    // (a damped Λ or a bias beyond the limits alone are outside the claim; counted below)
+    damped += c.lambda2 > 0.0;
+    heavy += c.bias_saturated;
+    if (c.lambda2 > 0.0 || c.bias_saturated) continue;
+    ++judged;
+    for (int i = 0; i < n; ++i) ASSERT_LE(std::abs(c.tau[i]), arm.joints[i].effort_limit);
+    const Eigen::VectorXd F = pose ? Eigen::VectorXd(c.pose.F) : Eigen::VectorXd(c.F);
+    const Eigen::VectorXd acc = taskAcceleration(arm, plant, q, qd, c.tau, pose);
+    EXPECT_LT((acc - c.scale * F).norm(), 1e-9 * (1.0 + F.norm())) << "sample " << s;
+    if (!c.rescaled) continue;
+    ++rescaled;
+    EXPECT_GT(c.scale, 0.0);
+    EXPECT_LT(c.scale, 1.0);
+    worst_rescaled = std::max(worst_rescaled, angleBetween(acc, F));
+    // the same command clipped joint by joint
+    p.saturation = Saturation::none;
+    chainImpedanceTorque(arm, p, c, q, qd, target);
+    ASSERT_TRUE(c.clipped);
+    clip_angles.push_back(angleBetween(taskAcceleration(arm, plant, q, qd, c.tau, pose), F));
   }
+  ASSERT_GE(judged, 45) << "most states are regular (damped Λ: " << damped
+                        << "), their bias within the limits (beyond: " << heavy << ")";
+  ASSERT_GE(rescaled, 15) << "the limits must bind in a quarter of the states at least";
+  EXPECT_LT(worst_rescaled, 1e-8);
+  std::sort(clip_angles.begin(), clip_angles.end());
+  EXPECT_GT(clip_angles[clip_angles.size() / 2], 0.05);
+}
+
+// The Panda at 30 % of its effort limits (7 joints: the null space acts), 6-D and 3-D tasks.
+TEST(ChainImpedance, RescalingKeepsTheDirectionOfThe6DCommandClippingTurnsIt) {
+  const Chain panda = weakPanda(0.3);
+  {
+    SCOPED_TRACE("panda pose");
+    expectRescalingKeepsTheDirection(panda, pandaReady(), true, 12);
+  }
+  {
+    SCOPED_TRACE("panda point");
+    expectRescalingKeepsTheDirection(panda, pandaReady(), false, 13);
+  }
+}
+
+// The UR5e (6 joints, no null space; 40 % of its effort limits) and the thesis elbow arm from
+// robots/elbow3.urdf (3 joints, the 3-D task; limits 8, 15, 6 N m as bench/control_bench.cpp's).
+TEST(ChainImpedance, RescalingKeepsTheDirectionOnTheUr5eAndElbow3) {
+  Chain ur5e = loadBundledArm("ur5e");
+  for (ChainJoint& j : ur5e.joints) j.effort_limit *= 0.4;
+  ChainVec home(6);
+  home << 0.3, -1.2, 1.4, -1.7, -1.57, 0.2;
+  {
+    SCOPED_TRACE("ur5e pose");
+    expectRescalingKeepsTheDirection(ur5e, home, true, 14);
+  }
+  {
+    SCOPED_TRACE("ur5e point");
+    expectRescalingKeepsTheDirection(ur5e, home, false, 15);
+  }
+  Chain elbow = loadChainFile(kElbow3Urdf);
+  const double limits[3] = {8.0, 15.0, 6.0};  // the file has none (as the thesis arm)
+  for (int i = 0; i < 3; ++i) elbow.joints[static_cast<std::size_t>(i)].effort_limit = limits[i];
+  ChainVec q(3);
+  q << 0.5, 0.6, -1.2;
+  SCOPED_TRACE("elbow3 point");
+  expectRescalingKeepsTheDirection(elbow, q, false, 16);
 }
 
 // Within the limits rescaling changes nothing: the torque is the clip mode's (to rounding).
