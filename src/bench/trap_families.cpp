@@ -23,6 +23,8 @@ namespace impnav::bench {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kShelfThickness = 0.02;   // the board [m] (× scale)
+constexpr double kShelfStartAbove = 0.10;  // the raised start's tool point above the board [m] (× scale)
 
 Mat3 yaw(double a) {
   return Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix();
@@ -41,6 +43,22 @@ Vec3 toolAt(const Chain& chain, const ChainVec& q) {
   ChainData kin = makeChainData(chain);
   chainKinematics(chain, kin, q);
   return kin.tool_p;
+}
+
+// The highest point [m] at posture q of the tool body's shapes and of every other link shape
+// that meets `under` (the solid below a board), at least tool_z.
+double shapesTop(const Chain& chain, const ChainVec& q, double tool_z, const geometry::Shape& under) {
+  ChainData kin = makeChainData(chain);
+  chainKinematics(chain, kin, q);
+  double top = tool_z;
+  for (const ChainShape& cs : chain.shapes) {
+    const geometry::Shape p = geometry::posed(linkShapeOf(cs), bodyPose(kin, cs.body));
+    if (cs.body != chain.dof - 1 && geometry::signedDistance(p, under).distance > 0.0) continue;
+    // the solid {z >= 10} is (10 − the shape's top) away from it
+    const geometry::HalfSpace above{Vec3(0.0, 0.0, 10.0), -Vec3::UnitZ()};
+    top = std::max(top, 10.0 - geometry::signedDistance(p, above).distance);
+  }
+  return top;
 }
 
 ChainVec clampToLimits(const Chain& chain, ChainVec q) {
@@ -95,7 +113,9 @@ ForearmAt forearmSweep(const TrapArm& arm, const ChainVec& q0, const Vec3& targe
   int shape = -1;
   double longest = -1.0;
   for (std::size_t i = 0; i < chain.shapes.size(); ++i)
-    if (chain.shapes[i].body == arm.forearm_body && chain.shapes[i].kind == ChainShape::Kind::capsule &&
+    if (chain.shapes[i].body == arm.forearm_body &&
+        (chain.shapes[i].kind == ChainShape::Kind::capsule ||
+         chain.shapes[i].kind == ChainShape::Kind::cylinder) &&
         chain.shapes[i].length > longest) {
       longest = chain.shapes[i].length;
       shape = static_cast<int>(i);
@@ -103,9 +123,14 @@ ForearmAt forearmSweep(const TrapArm& arm, const ChainVec& q0, const Vec3& targe
   if (shape < 0 || r.records.size() < 3) return out;
   ChainData kin = makeChainData(chain);
   const ChainShape& cs = chain.shapes[static_cast<std::size_t>(shape)];
+  // the shape's axis as a capsule (a cylinder's: its axis segment and radius)
   auto capsuleAt = [&](std::size_t k) {
     chainKinematics(chain, kin, r.records[k].q);
-    return std::get<geometry::Capsule>(geometry::posed(linkShapeOf(cs), bodyPose(kin, cs.body)));
+    const geometry::Shape p = geometry::posed(linkShapeOf(cs), bodyPose(kin, cs.body));
+    if (const auto* c = std::get_if<geometry::Cylinder>(&p))
+      return geometry::Capsule{c->center - 0.5 * c->height * c->axis,
+                               c->center + 0.5 * c->height * c->axis, c->radius};
+    return std::get<geometry::Capsule>(p);
   };
   auto mid = [](const geometry::Capsule& c) { return Vec3(0.5 * (c.a + c.b)); };
   const Vec3 start = mid(capsuleAt(0)), end = mid(capsuleAt(r.records.size() - 1));
@@ -145,7 +170,21 @@ TrapArm makeTrapArm(const std::string& name) {
   TrapArm a;
   a.name = name;
   ChainVec q;
-  if (name == "panda") {
+  if (name == "ur5e") {
+    a.file = bundledArmFile("ur5e").string();
+    a.chain = std::make_shared<const Chain>(loadBundledArm("ur5e"));
+    q = ChainVec(6);
+    q << 0.0, -1.4, 1.5, -1.67, -1.571, 0.0;  // reaching out: the flange 0.58 m from the base
+                                               // axis, 0.44 m high, pointing down
+    a.reference = ChainVec(6);
+    a.reference << 0.0, -1.9, 2.2, -1.87, -1.571, 0.0;  // elbow up (bench/scene_families.cpp's home)
+    a.forearm_body = 2;        // forearm_link (its cylinder M5, r 5 cm)
+    a.swing_min = 0.8;
+    a.swing_max = 1.2;
+    a.scale = 1.0;             // its reach, 0.85 m, is the Panda's
+    a.tool_margin = 0.10;      // the wrists (r 5 cm) stand ~0.1 m from the flange
+    a.repulsion_gain = 3000.0;
+  } else if (name == "panda") {
     a.file = bundledArmFile("panda").string();
     a.chain = std::make_shared<const Chain>(loadBundledArm("panda"));
     q = ChainVec(7);
@@ -171,7 +210,7 @@ TrapArm makeTrapArm(const std::string& name) {
     a.tool_margin = 0.04;      // the forearm capsule (radius 2 cm) ends at the tool point
     a.repulsion_gain = 5000.0; // the thesis' Ko
   } else {
-    throw Error(fmt::format("no trap arm '{}' (arms: panda, elbow3)", name));
+    throw Error(fmt::format("no trap arm '{}' (arms: panda, ur5e, elbow3)", name));
   }
   a.start = q;
   if (a.reference.size() == 0) a.reference = q;
@@ -202,9 +241,12 @@ TrapScene makeTrapScene(const TrapArm& arm, TrapFamily family, std::uint64_t see
     ChainVec q0 = arm.start;
     for (int i = 0; i < chain.dof; ++i) q0[i] += uni(-0.15, 0.15);
     q0 = clampToLimits(chain, q0);
-    const Vec3 x0 = toolAt(chain, q0);
+    Vec3 x0 = toolAt(chain, q0);
     ChainVec qT = q0;
     Vec3 xd;
+    double board_under = 0.0;  // shelf: the board's underside [m], its centre, size, rotation
+    Vec3 board_center = Vec3::Zero(), board_size = Vec3::Zero();
+    Mat3 board_rotation = Mat3::Identity();
     if (family == TrapFamily::shelf) {
       Vec3 out = Vec3(x0.x(), x0.y(), 0.0);
       out = out.norm() > 1e-6 ? Vec3(out.normalized()) : Vec3::UnitX();
@@ -213,6 +255,32 @@ TrapScene makeTrapScene(const TrapArm& arm, TrapFamily family, std::uint64_t see
       if (!ik.converged) continue;
       qT = ik.q;
       xd = goal;
+      const double gap_under = uni(0.03, 0.06) * s;
+      Vec3 away(xd.x(), xd.y(), 0.0);
+      away = away.norm() > 1e-6 ? Vec3(away.normalized()) : Vec3::UnitX();
+      const double shift = uni(0.0, 0.08) * s;
+      const double side_b = uni(0.3, 0.45) * s;  // drawn in this order (second side first)
+      const double side_a = uni(0.3, 0.45) * s;
+      board_rotation = yaw(std::atan2(away.y(), away.x()));
+      board_center = Vec3(xd.x(), xd.y(), 0.0) + shift * away;
+      board_size = Vec3(side_a, side_b, kShelfThickness * s);
+      // the underside above the target posture's tool body and every other link shape under
+      // the board (the Panda's wrist stands over its hand)
+      const geometry::Box prism{board_center, Vec3(side_a + 0.06 * s, side_b + 0.06 * s, 20.0),
+                                board_rotation};
+      board_under = shapesTop(chain, qT, xd.z(), prism) + gap_under;
+      board_center.z() = board_under + 0.5 * board_size.z();
+      // the start above the board: the tool point raised (IK from the drawn start) when the
+      // tool body stands so high above its tool point (the Panda's hand: ~0.34 m) that the
+      // drawn start is below the board's top
+      const double above = board_under + kShelfThickness * s + kShelfStartAbove * s;
+      if (x0.z() < above) {
+        const ChainIkResult lift =
+            chainInverseKinematics(chain, Vec3(x0.x(), x0.y(), above), q0);
+        if (!lift.converged) continue;
+        q0 = lift.q;
+        x0 = toolAt(chain, q0);
+      }
     } else {
       const double swing = uni(arm.swing_min, arm.swing_max);
       double side = u01(rng) < 0.5 ? -1.0 : 1.0;
@@ -251,24 +319,7 @@ TrapScene makeTrapScene(const TrapArm& arm, TrapFamily family, std::uint64_t see
         break;
       }
       case TrapFamily::shelf: {
-        // the highest point of the tool body's shapes at the target posture
-        ChainData kin = makeChainData(chain);
-        chainKinematics(chain, kin, qT);
-        double top = xd.z();
-        for (const ChainShape& cs : chain.shapes) {
-          if (cs.body != chain.dof - 1) continue;
-          const geometry::Shape p = geometry::posed(linkShapeOf(cs), bodyPose(kin, cs.body));
-          // the solid {z >= 10} is (10 − the shape's top) away from it
-          const geometry::HalfSpace above{Vec3(0.0, 0.0, 10.0), -Vec3::UnitZ()};
-          top = std::max(top, 10.0 - geometry::signedDistance(p, above).distance);
-        }
-        const double thick = 0.02 * s;
-        const double under = top + uni(0.03, 0.06) * s;
-        Vec3 away(xd.x(), xd.y(), 0.0);
-        away = away.norm() > 1e-6 ? Vec3(away.normalized()) : Vec3::UnitX();
-        const Vec3 c = Vec3(xd.x(), xd.y(), under + 0.5 * thick) + uni(0.0, 0.08) * s * away;
-        obs.push_back(geometry::Box{c, Vec3(uni(0.3, 0.45) * s, uni(0.3, 0.45) * s, thick),
-                                    yaw(std::atan2(away.y(), away.x()))});
+        obs.push_back(geometry::Box{board_center, board_size, board_rotation});
         break;
       }
       case TrapFamily::bar: {

@@ -6,7 +6,8 @@
 //     penetrates (FCL on every recorded posture);
 //   - a trap of a link only (the elbow held by a bar while the tool's way is free) is detected,
 //     and escaped without touching;
-//   - a trap that opens while the arm waits (a moving box);
+//   - a trap that opens while the arm waits (a rising bin), one that closes in front of it (a
+//     rising shutter);
 //   - steps in navigation allocate nothing.
 #include <gtest/gtest.h>
 
@@ -192,6 +193,46 @@ TEST(ChainNavigation, ATrapThatOpensWhileTheArmWaits) {
     EXPECT_LT(j.run.metrics.final_error, 0.002) << escape;
     EXPECT_GT(j.fcl_min, 0.0) << escape;
     EXPECT_GT(j.fcl_self, 0.0) << escape;
+  }
+}
+
+// A trap that closes in front of the arm: a shutter (a wall 16 cm wide, 2 cm thick, 8 m tall,
+// across the way where the bin's back wall is) rises at 0.3 m/s, its top 8 cm below the tool's
+// straight path at t = 0: the line of sight is free at the start and the shutter where it is
+// then (held still) is no trap — the tool reaches, untouched; it has closed at 0.27 s and stays
+// across the way for the whole run. The trap is detected after it closed; without the escape the
+// tool does not reach, with it the tool goes round the shutter's edge and reaches, no link
+// touching it (FCL at each row's time, the shutter where it is then).
+TEST(ChainNavigation, ATrapThatClosesInFrontOfTheArm) {
+  const double top0 = 0.25 - 0.08, height = 8.0, rise = 0.3;  // [m], [m], [m/s]
+  const geometry::Box shutter{Vec3(0.40, -0.01, top0 - 0.5 * height), Vec3(0.16, 0.02, height),
+                              Mat3::Identity()};
+  const double closed_at = (0.25 - top0) / rise;  // its top at the path's height [s]
+
+  const Judged still = runAndJudge(elbow3Scene({shutter}, false));
+  EXPECT_TRUE(still.run.metrics.reached);
+  EXPECT_FALSE(still.run.metrics.trap_detected);
+  EXPECT_GT(still.fcl_min, 0.0);
+  for (bool escape : {false, true}) {
+    ChainScenario s = elbow3Scene({shutter}, escape);
+    s.obstacles[0].shape.velocity = Vec3(0.0, 0.0, rise);
+    EXPECT_FALSE(segmentBlocked(shutter, s.start_x, s.target.position));  // free at t = 0
+    const Judged j = runAndJudge(s);
+    double first_trap = -1.0;
+    for (const ChainStepRecord& r : j.run.records)
+      if ((r.flags & kFlagTrap) != 0 && first_trap < 0.0) first_trap = r.t;
+    EXPECT_TRUE(j.run.metrics.trap_detected) << escape;
+    EXPECT_GT(first_trap, closed_at) << escape;
+    EXPECT_GT(j.fcl_min, 0.0) << escape;
+    EXPECT_GT(j.fcl_self, 0.0) << escape;
+    if (escape) {
+      EXPECT_TRUE(j.run.metrics.reached);
+      EXPECT_LT(j.run.metrics.final_error, 0.002);
+      EXPECT_GT(j.navigation_rows, 0);
+    } else {
+      EXPECT_FALSE(j.run.metrics.reached);
+      EXPECT_GT(j.run.metrics.final_error, 0.2);
+    }
   }
 }
 

@@ -7,8 +7,9 @@
 // posture (every 5th step, 100 Hz). Every failure is listed with its seed and why.
 //
 //   cmake --build --preset ci --target impnav_trap_escape_rates
-//   build/ci/tests/impnav_trap_escape_rates [SEEDS=50] [FIRST=0] [ARMS=panda,elbow3] [FAMILIES=all]
-//     [SATURATION=none]   (none | rescale: controller.saturation of every run, docs/schemes.md)
+//   build/ci/tests/impnav_trap_escape_rates [SEEDS=50] [FIRST=0] [ARMS=panda,elbow3 | panda,ur5e,elbow3]
+//     [FAMILIES=all] [SATURATION=none]   (none | rescale: controller.saturation of every run,
+//     docs/schemes.md)
 //   build/ci/tests/impnav_trap_escape_rates --yaml DIR ARM FAMILY SEED   (the scene as two
 //     scenario files, DIR/<name>_escape.yaml and DIR/<name>_plain.yaml, for `impnav run`)
 #include <algorithm>
@@ -85,7 +86,7 @@ std::string yamlOf(const TrapArm& arm, const ChainScenario& s) {
                               s.name);
   std::string home;
   for (int i = 0; i < s.home.size(); ++i) home += fmt::format("{}{:.17g}", i ? ", " : "", s.home[i]);
-  if (arm.name == "panda")
+  if (arm.name == "panda" || arm.name == "ur5e")
     y += fmt::format("name: {}\nrobot: {{model: panda, home: [{}]}}\n", s.name, home);
   else
     y += fmt::format("name: {}\nrobot: {{file: {}, home: [{}]}}\n", s.name, arm.file, home);
