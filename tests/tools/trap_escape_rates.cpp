@@ -87,7 +87,7 @@ std::string yamlOf(const TrapArm& arm, const ChainScenario& s) {
   std::string home;
   for (int i = 0; i < s.home.size(); ++i) home += fmt::format("{}{:.17g}", i ? ", " : "", s.home[i]);
   if (arm.name == "panda" || arm.name == "ur5e")
-    y += fmt::format("name: {}\nrobot: {{model: panda, home: [{}]}}\n", s.name, home);
+    y += fmt::format("name: {}\nrobot: {{model: {}, home: [{}]}}\n", s.name, arm.name, home);
   else
     y += fmt::format("name: {}\nrobot: {{file: {}, home: [{}]}}\n", s.name, arm.file, home);
   y += "start: {joints: [";
