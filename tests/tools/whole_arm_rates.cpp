@@ -9,7 +9,9 @@
 // file would), their recorded joint trajectories judged by FCL.
 //
 //   cmake --build --preset ci --target impnav_whole_arm_rates
-//   build/ci/tests/impnav_whole_arm_rates [SEEDS=50] [FIRST_SEED=0]
+//   build/ci/tests/impnav_whole_arm_rates [SEEDS=50] [FIRST_SEED=0] [clip|rescale] [FAMILY]
+// (rescale: controller.saturation = rescale, Cartesian Rescaling instead of the actuators' clip;
+// FAMILY: bar, shelf, table or crossing alone)
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -26,6 +28,8 @@ using namespace impnav::testsupport;
 int main(int argc, char** argv) {
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 50;
   const int first = argc > 2 ? std::atoi(argv[2]) : 0;
+  const bool rescale = argc > 3 && std::string(argv[3]) == "rescale";
+  const std::string only = argc > 4 ? argv[4] : "";
   const auto shared = std::make_shared<const Chain>(loadBundledArm("panda"));
   const Chain& arm = *shared;
   std::printf("| family | scenes | impedance alone collides | unavoidable (through the fixed core) | "
@@ -35,6 +39,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> failures;
   for (ArmSceneFamily f : {ArmSceneFamily::bar, ArmSceneFamily::shelf, ArmSceneFamily::table,
                            ArmSceneFamily::crossing}) {
+    if (!only.empty() && only != toString(f)) continue;
     int made = 0, collided = 0, clear = 0, reached = 0, unavoidable = 0;
     std::vector<double> errors;
     double min_clear = 1e9;
@@ -47,7 +52,9 @@ int main(int argc, char** argv) {
       }
       ++made;
       collided += sc.baseline_clearance < 0.0;
-      const ArmLoopOutcome o = runArmScenario(armSceneScenario(shared, sc, true)).loop;
+      ChainScenario scenario = armSceneScenario(shared, sc, true);
+      if (rescale) scenario.controller.saturation = Saturation::rescale;
+      const ArmLoopOutcome o = runArmScenario(scenario).loop;
       const bool ok = o.finite && o.min_clearance > 0.0 && o.min_self_clearance > 0.0;
       unavoidable += sc.unavoidable();
       if (!sc.unavoidable()) {
