@@ -176,8 +176,9 @@ void armRepulsionTorque(const Chain& chain, const ArmRepulsionModel& model,
   inverseDiagonal(kin.llt, chain.dof, inv_diag);
   // The torque of one pair with gradient d.g, distance r, distance rate rdot.
   auto apply = [&](const RepulsionParams& law, double r, double rdot) {
-    const double mass = dampedDirectionMass(inverseMassQuadratic(kin.llt, inv_diag, d.g, d.Linv_g),
-                                            p.singular_threshold, p.max_damping2);
+    const double a = inverseMassQuadratic(kin.llt, inv_diag, d.g, d.Linv_g);
+    const double mass = p.fade_singular ? fadedDirectionMass(a, p.singular_threshold)
+                                        : dampedDirectionMass(a, p.singular_threshold, p.max_damping2);
     const double f = fieldForce(law, r, rdot);
     d.tau.noalias() += (mass * f) * d.g;
     return std::pair<double, double>{f, mass};
@@ -344,6 +345,12 @@ const std::string& closestLink(const Chain& chain, const ArmRepulsionData& d) {
   if (d.closest_shape < 0 || static_cast<std::size_t>(d.closest_shape) >= chain.shapes.size())
     return none;
   return chain.shapes[static_cast<std::size_t>(d.closest_shape)].link;
+}
+
+double fadedDirectionMass(double a, double singular_threshold) {
+  a = std::max(a, 0.0);
+  if (a >= singular_threshold) return 1.0 / a;
+  return a / (singular_threshold * singular_threshold);
 }
 
 double dampedDirectionMass(double a, double singular_threshold, double max_damping2) {

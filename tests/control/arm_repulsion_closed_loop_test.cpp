@@ -9,7 +9,9 @@
 // many and docs/whole-arm.md has the rates, failures included.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <random>
 #include <string>
 
@@ -93,6 +95,36 @@ TEST(WholeArmSceneCore, ThePandasFixedCoreIsTheBaseLink1AndTheShoulderBall) {
   EXPECT_NEAR(testsupport::fixedCoreClearance(core, through, 6.0), 0.117 - 0.05 - 0.09, 1e-12);
   const geometry::MovingShape beside{geometry::Sphere{Vec3(0.3, 0.2, 0.45), 0.05}, Vec3(-0.1, 0, 0)};
   EXPECT_GT(testsupport::fixedCoreClearance(core, beside, 6.0), 0.0);
+}
+
+// Crossing seed 22 (docs/whole-arm.md, "What fails, and why"): an avoidable scene where, with the
+// damped mass, the shoulder pair (link2, at ~1/λmax² = 1000 kg) whirls the arm and link6 sinks
+// into link2 (self clearance < 0, joint speeds above 10 rad/s); with the faded mass
+// (fade_singular) every link and self pair stays clear (FCL on the recorded trajectory).
+TEST(WholeArmSceneCrossing, TheFadedMassKeepsSeed22ClearWhereTheDampedMassWhirlsTheArm) {
+  const auto arm = std::make_shared<const Chain>(loadBundledArm("panda"));
+  const testsupport::ArmScene sc = testsupport::makeArmScene(*arm, ArmSceneFamily::crossing, 22);
+  ASSERT_TRUE(sc.valid);
+  ASSERT_FALSE(sc.unavoidable());
+  ChainScenario s = testsupport::armSceneScenario(arm, sc, true);
+  double fastest[2] = {0.0, 0.0};
+  for (bool fade : {false, true}) {
+    s.repulsion.fade_singular = fade;
+    const ChainSimResult r = simulate(s);
+    for (const ChainStepRecord& row : r.records) fastest[fade] = std::max(fastest[fade], row.qd.norm());
+    const testsupport::ArmLoopOutcome o = testsupport::runArmScenario(s).loop;
+    ASSERT_TRUE(o.finite);
+    EXPECT_GT(o.min_clearance, 0.0);
+    if (fade) {
+      EXPECT_GT(o.min_self_clearance, 0.0);
+    } else {
+      EXPECT_LT(o.min_self_clearance, 0.0) << "the damped mass no longer fails here: update the doc";
+    }
+    std::printf("crossing seed 22 %s: clearance %.4f m, self %.4f m, fastest |qd| %.1f rad/s\n",
+                fade ? "faded" : "damped", o.min_clearance, o.min_self_clearance, fastest[fade]);
+  }
+  EXPECT_GT(fastest[0], 10.0);
+  EXPECT_LT(fastest[1], fastest[0]);
 }
 
 INSTANTIATE_TEST_SUITE_P(Panda, WholeArmScene,

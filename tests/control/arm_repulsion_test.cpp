@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 #include <vector>
@@ -212,6 +213,47 @@ TEST(ArmRepulsion, DampingActsOnTheApproachSpeedRelativeToAMovingObstacle) {
   EXPECT_NEAR(d.contacts[0].force, field + Bo * 0.05, 1e-6);
   armRepulsionTorque(arm, model, p, d, kin, ChainVec(-qd), obs, 0.0);
   EXPECT_NEAR(d.contacts[0].force, field, 1e-6);
+}
+
+// The faded mass (fade_singular): 1/a at and above ε, a/ε² below — continuous at ε, 0 at 0,
+// increasing below ε; the damped mass is largest (1/λmax²) exactly where a → 0.
+TEST(ArmRepulsion, FadedMassIsContinuousAtTheThresholdAndVanishesWhereThePointCannotMove) {
+  const double eps = 1e-3, lmax2 = 1e-3;
+  EXPECT_DOUBLE_EQ(fadedDirectionMass(2e-3, eps), 500.0);
+  EXPECT_NEAR(fadedDirectionMass(eps * (1.0 - 1e-12), eps), fadedDirectionMass(eps, eps), 1e-6);
+  EXPECT_EQ(fadedDirectionMass(0.0, eps), 0.0);
+  EXPECT_NEAR(fadedDirectionMass(1e-5, eps), 10.0, 1e-12);
+  for (double a = 1e-6; 1.5 * a < eps; a *= 1.5)
+    EXPECT_LT(fadedDirectionMass(a, eps), fadedDirectionMass(1.5 * a, eps));
+  EXPECT_NEAR(dampedDirectionMass(1e-9, eps, lmax2), 1.0 / lmax2, 1e-3);
+  // On the arm: a sphere beside the Panda's shoulder ball (link2, which joints 1 and 2 only turn
+  // about its centre): a = gᵀ M⁻¹ g, from the point Jacobian and M directly, is below ε; the
+  // contact's mass is a/ε² with the option and 1/(a + λ²) without, and τ = g m f either way.
+  const Chain arm = pandaWithOneShape("panda_link2");
+  const ChainVec q = pandaReady();
+  ArmRepulsionModel model = makeArmRepulsionModel(arm, 1);
+  ArmRepulsionData d = makeArmRepulsionData(arm, model);
+  ChainData kin = makeChainData(arm);
+  kinematicsAt(arm, kin, q);
+  const std::vector<MovingShape> obs{sphereNear(arm, q, 0, Vec3(1.0, 0.2, 0.1).normalized(), 0.02)};
+  ArmRepulsionParams p = obstaclesOnly(3000.0, 0.05, 10.0);
+  for (bool fade : {false, true}) {
+    p.fade_singular = fade;
+    armRepulsionTorque(arm, model, p, d, kin, ChainVec::Zero(7), obs, 0.0);
+    ASSERT_EQ(d.contact_count, 1u);
+    const ArmContact& c = d.contacts[0];
+    ChainJacobian J = ChainJacobian::Zero(3, 7);
+    chainPointJacobian(arm, kin, arm.shapes[0].body, c.point, J);
+    const ChainVec g = -(J.transpose() * c.normal);
+    const double a = g.dot(kin.llt.solve(g));
+    EXPECT_LT(a, p.singular_threshold) << "the shoulder's point must be nearly immovable";
+    const double m = fade ? a / (p.singular_threshold * p.singular_threshold)
+                          : dampedDirectionMass(a, p.singular_threshold, p.max_damping2);
+    EXPECT_NEAR(c.mass, m, 1e-9 * m);
+    EXPECT_LT((d.tau - g * (m * c.force)).norm(), 1e-9 * std::max(1.0, d.tau.norm()));
+    std::printf("shoulder pair: a = %.3g 1/kg, mass %.3g kg (%s)\n", a, c.mass,
+                fade ? "faded" : "damped");
+  }
 }
 
 TEST(ArmRepulsion, InsideAnObstacleTheFieldSaturatesAndStillSeparates) {

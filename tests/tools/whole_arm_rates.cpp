@@ -9,9 +9,11 @@
 // file would), their recorded joint trajectories judged by FCL.
 //
 //   cmake --build --preset ci --target impnav_whole_arm_rates
-//   build/ci/tests/impnav_whole_arm_rates [SEEDS=50] [FIRST_SEED=0] [clip|rescale] [FAMILY]
-// (rescale: controller.saturation = rescale, Cartesian Rescaling instead of the actuators' clip;
-// FAMILY: bar, shelf, table or crossing alone)
+//   build/ci/tests/impnav_whole_arm_rates [SEEDS=50] [FIRST_SEED=0] [OPTIONS=clip] [FAMILY]
+// OPTIONS: clip (the defaults), or any of rescale, fade joined by '+': rescale =
+// controller.saturation rescale (Cartesian Rescaling instead of the actuators' clip), fade =
+// ArmRepulsionParams::fade_singular (the faded mass for pairs the joints can barely move);
+// FAMILY: bar, shelf, table or crossing alone.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -28,7 +30,9 @@ using namespace impnav::testsupport;
 int main(int argc, char** argv) {
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 50;
   const int first = argc > 2 ? std::atoi(argv[2]) : 0;
-  const bool rescale = argc > 3 && std::string(argv[3]) == "rescale";
+  const std::string options = argc > 3 ? argv[3] : "clip";
+  const bool rescale = options.find("rescale") != std::string::npos;
+  const bool fade = options.find("fade") != std::string::npos;
   const std::string only = argc > 4 ? argv[4] : "";
   const auto shared = std::make_shared<const Chain>(loadBundledArm("panda"));
   const Chain& arm = *shared;
@@ -54,6 +58,7 @@ int main(int argc, char** argv) {
       collided += sc.baseline_clearance < 0.0;
       ChainScenario scenario = armSceneScenario(shared, sc, true);
       if (rescale) scenario.controller.saturation = Saturation::rescale;
+      scenario.repulsion.fade_singular = fade;
       const ArmLoopOutcome o = runArmScenario(scenario).loop;
       const bool ok = o.finite && o.min_clearance > 0.0 && o.min_self_clearance > 0.0;
       unavoidable += sc.unavoidable();

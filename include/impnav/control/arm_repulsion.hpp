@@ -50,12 +50,24 @@ struct ArmRepulsionParams {
   RepulsionParams self;               // the same law between the arm's own links
   double singular_threshold = 1e-3;   // ε on a = gᵀ M⁻¹ g [1/kg]
   double max_damping2 = 1e-3;         // λmax² [1/kg]
+  // A pair the joints can barely move along its normal (a < ε): false (default) the damped mass
+  // 1/(a + λ²), which is largest, ~1/λmax², as a → 0; true the faded mass a/ε² (fadedDirectionMass),
+  // which goes to 0 with a. docs/whole-arm.md ("What fails, and why") has why and what it changes.
+  bool fade_singular = false;
 };
 
 // The mass [kg] of a point's coordinate along a joint-space direction g, m = 1 / (a + λ²) with
 // a = gᵀ M⁻¹ g [1/kg] and the variable damping of chain_impedance.hpp, λ² = λmax² (1 − (a/ε)²)
 // below ε (0 above): the repulsion's per-pair mass, and the navigation's link force's.
 double dampedDirectionMass(double a, double singular_threshold, double max_damping2);
+
+// The faded mass [kg] of a point's coordinate along g: 1/a for a >= ε, a/ε² below (continuous at
+// ε, 0 at a = 0). A pair's field stores up to m Ko R³/3 of energy (the potential m U); with the
+// damped mass that is largest exactly where the joints cannot move the point along the normal
+// (m → 1/λmax² as a → 0, 125 J at Ko = 3000, R = 5 cm, λmax² = 1e-3), energy that then goes into
+// joint motion that hardly separates the pair. The faded mass stores at most a/ε² · Ko R³/3
+// there, and pushes a point that cannot move not at all.
+double fadedDirectionMass(double a, double singular_threshold);
 
 // Two of the arm's shapes (indices into Chain::shapes).
 struct ShapePair {
