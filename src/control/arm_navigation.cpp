@@ -40,7 +40,8 @@ double extentAlong(const geometry::Shape& shape, const Vec3& p, const Vec3& t) {
 
 namespace {
 
-void endEpisode(ArmNavigationState& s) {
+void endEpisode(ArmNavigationState& s, bool freed) {
+  s.last_freed = freed;
   s.nav.mode = ControlMode::impedance;
   s.nav.slow_time = 0.0;
   s.last_obstacle = s.obstacle;
@@ -78,6 +79,24 @@ Vec3 episodeAxis(std::span<const geometry::Shape> obstacles, std::span<const int
     }
   }
   return best_t.cross(outward).normalized();  // N0 with V1 × N0 = t
+}
+
+bool bodySweepFree(const Chain& chain, std::span<const geometry::Shape> posed, int body,
+                   std::span<const geometry::Shape> obstacles, const Vec3& d) {
+  const double len = d.norm();
+  for (std::size_t i = 0; i < posed.size() && i < chain.shapes.size(); ++i) {
+    const ChainShape& cs = chain.shapes[i];
+    if (cs.body != body) continue;
+    const double thin = cs.kind == ChainShape::Kind::box ? 0.5 * cs.size.minCoeff() : cs.radius;
+    const double step = std::max(1e-3, 0.5 * thin);
+    const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+    for (int k = 0; k <= n; ++k) {
+      const geometry::Shape moved = geometry::translated(posed[i], (static_cast<double>(k) / n) * d);
+      for (const geometry::Shape& o : obstacles)
+        if (geometry::signedDistance(moved, o).distance <= 0.0) return false;
+    }
+  }
+  return true;
 }
 
 const char* toString(ArmTrap kind) {
@@ -147,6 +166,10 @@ void armNavigationStep(const Chain& chain, const ArmNavigationParams& p, ArmNavi
     s.trap_now = true;
     const int blocker = blockingObstacle(obstacles, x, xd);
     s.last_trap = blocker >= 0 ? ArmTrap::tool : ArmTrap::link;
+    // the same place as the last trap, whose episode was ended by a free way: that test was fooled
+    const bool recurs = s.has_trap_x && s.last_freed && (x - s.trap_x).squaredNorm() < p.range * p.range;
+    s.trap_x = x;
+    s.has_trap_x = true;
     if (!p.law.enabled || nav.episodes >= p.max_episodes) {
       nav.slow_time = -1e300;  // report each trap once while it lasts
       return;
@@ -179,6 +202,8 @@ void armNavigationStep(const Chain& chain, const ArmNavigationParams& p, ArmNavi
                    : episodeAxis(obstacles, std::span<const int>(s.cluster.data(), m), p0, v1, xd - x);
     nav.mode = ControlMode::navigation;
     nav.slow_time = 0.0;
+    s.strict = recurs;
+    s.recurrences += recurs;
     s.reversals = 0;
     s.was_limited = arm_limited;
     ++nav.episodes;
@@ -190,8 +215,13 @@ void armNavigationStep(const Chain& chain, const ArmNavigationParams& p, ArmNavi
                      // a link is within R of it)
   double speed2 = 0.0;
   int held = -1;
+  const std::span<const geometry::Shape> posed(arm.posed.data(), arm.posed.size());
+  const int tool_body = chain.dof - 1;
   if (s.kind == ArmTrap::tool) {
-    if (!away || blockingObstacle(obstacles, x, xd) < 0) return endEpisode(s);
+    if (!away) return endEpisode(s, true);
+    if (blockingObstacle(obstacles, x, xd) < 0 &&
+        (!s.strict || bodySweepFree(chain, posed, tool_body, obstacles, xd - x)))
+      return endEpisode(s, true);
     // the closest obstacle to the tool, as the thesis' SNS (with several, the fixed axis makes
     // their tangents alternate along the seams)
     SurfacePoint sp;
@@ -226,8 +256,9 @@ void armNavigationStep(const Chain& chain, const ArmNavigationParams& p, ArmNavi
     // tool's own line of sight is free.
     if (!away || held < 0 ||
         (!(c.distance < p.range) && !segmentBlocked(holder, c.point_a, c.point_a + (xd - x)) &&
-         blockingObstacle(obstacles, x, xd) < 0))
-      return endEpisode(s);
+         blockingObstacle(obstacles, x, xd) < 0 &&
+         (!s.strict || bodySweepFree(chain, posed, tool_body, obstacles, xd - x))))
+      return endEpisode(s, true);
     s.shape = held;
     v1 = -c.normal;
     chainPointJacobian(chain, kin, chain.shapes[static_cast<std::size_t>(held)].body, c.point_a,
@@ -242,10 +273,10 @@ void armNavigationStep(const Chain& chain, const ArmNavigationParams& p, ArmNavi
   if (nav.slow_time >= p.law.trap_time || limited_now) {
     // Stalled: the other sense; then the tangent across (the axis turned a right angle about
     // V1: over instead of round); then its other sense; then the episode ends.
-    if (s.reversals >= 3) return endEpisode(s);
+    if (s.reversals >= 3) return endEpisode(s, false);
     if (s.reversals == 1) {
       const Vec3 across = v1.cross(nav.axis);
-      if (across.norm() < 1e-9) return endEpisode(s);
+      if (across.norm() < 1e-9) return endEpisode(s, false);
       nav.axis = across.normalized();
     } else {
       nav.axis = -nav.axis;

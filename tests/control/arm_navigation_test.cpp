@@ -6,14 +6,20 @@
 //     sampling, away from grazing cases);
 //   blockingObstacle: the blocking obstacle nearest to a, −1 when none blocks;
 //   the navigation tangent Vs/|Vs| on a shape's surface point is perpendicular to its outward
-//     normal (it goes round the shape, neither into it nor away).
+//     normal (it goes round the shape, neither into it nor away);
+//   bodySweepFree: false exactly when some translate of the body's shapes along the way meets an
+//     obstacle (dense sampling, away from grazing cases), on robots/elbow3.urdf's forearm.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <random>
 #include <vector>
 
 #include "impnav/control/arm_navigation.hpp"
 #include "impnav/geometry/distance.hpp"
+#include "impnav/model/chain_kinematics.hpp"
+#include "impnav/model/chain_loader.hpp"
+#include "impnav/model/chain_shapes.hpp"
 
 namespace impnav {
 namespace {
@@ -54,7 +60,7 @@ double distanceOf(const Shape& s, const Vec3& x) {
 TEST(ArmNavigation, SurfacePointIsTheClosestSurfacePointWithTheOutwardNormal) {
   Rng r(1);
   for (int kind = 0; kind < 5; ++kind) {
-    for (int trial = 0; trial < 400; ++trial) {
+    for (int trial = 0; trial < 800; ++trial) {
       const Shape s = randomShape(r, kind);
       const Vec3 x = r.vec(0.8);
       const SurfacePoint sp = surfacePoint(s, x);
@@ -82,7 +88,7 @@ TEST(ArmNavigation, ASegmentIsBlockedExactlyWhenOneOfItsPointsIsInside) {
   Rng r(2);
   int blocked = 0, clear = 0;
   for (int kind = 0; kind < 5; ++kind) {
-    for (int trial = 0; trial < 400; ++trial) {
+    for (int trial = 0; trial < 800; ++trial) {
       const Shape s = randomShape(r, kind);
       const Vec3 a = r.vec(0.8), b = r.vec(0.8);
       // the definition: the smallest distance of the segment's points (dense samples)
@@ -136,6 +142,40 @@ TEST(ArmNavigation, TheTangentGoesRoundTheShape) {
       }
     }
   }
+}
+
+// The forearm of robots/elbow3.urdf (a capsule of radius 2 cm, 0.28 m) at a random posture, carried
+// along a random way d, against a random box: bodySweepFree against 4001 translates.
+TEST(ArmNavigation, ABodySweepIsFreeExactlyWhenNoTranslateOfItsShapesMeetsAnObstacle) {
+  const Chain chain = loadChainFile(std::filesystem::path(IMPNAV_SOURCE_DIR) / "robots/elbow3.urdf");
+  ChainData kin = makeChainData(chain);
+  Rng r(41);
+  int blocked = 0, free = 0;
+  for (int trial = 0; trial < 800; ++trial) {
+    ChainVec q(3);
+    q << r.uni(-1.0, 1.0), r.uni(-0.4, 1.4), r.uni(-2.0, -0.2);
+    chainKinematics(chain, kin, q);
+    std::vector<Shape> posed;
+    for (const ChainShape& cs : chain.shapes)
+      posed.push_back(geometry::posed(linkShapeOf(cs), bodyPose(kin, cs.body)));
+    const Vec3 d = r.vec(0.4);
+    const std::vector<Shape> obstacles{
+        geometry::Box{kin.tool_p + r.vec(0.3), Vec3(r.uni(0.02, 0.2), r.uni(0.02, 0.2), r.uni(0.02, 0.2)),
+                      r.rotation()}};
+    double dense = 1e9;  // the smallest distance of a translate of the forearm's shapes
+    for (std::size_t i = 0; i < chain.shapes.size(); ++i) {
+      if (chain.shapes[i].body != 2) continue;
+      for (int k = 0; k <= 4000; ++k)
+        dense = std::min(dense, geometry::signedDistance(geometry::translated(posed[i], (k / 4000.0) * d),
+                                                         obstacles[0]).distance);
+    }
+    if (std::abs(dense) < 2e-3) continue;  // grazing: the sampling decides
+    const bool got = bodySweepFree(chain, posed, 2, obstacles, d);
+    EXPECT_EQ(got, dense > 0.0) << trial << " dense " << dense;
+    (dense > 0.0 ? free : blocked) += 1;
+  }
+  EXPECT_GT(free, 50);
+  EXPECT_GT(blocked, 50);
 }
 
 }  // namespace

@@ -56,7 +56,14 @@
 // Reaching a singularity or a joint limit on the tangent (the impedance's inverse damped, a
 // joint-limit damper acting: the way is not feasible for the arm) counts as a stall at once.
 // The sense is remembered: a new episode on the same obstacle starts with the sense the last one
-// ended with. At most `max_episodes` episodes are started in a run; after that traps are only
+// ended with.
+// A trap that recurs at the same place: when a trap is declared with the tool within R of where
+// the last one was declared, and the last episode ended because its way was free, that end test
+// was fooled there (the tool point sees the target through a slot narrower than the hand: the
+// arm comes back to the same trap). The new episode then ends only when, besides its own test,
+// the tool body's shapes carried along the tool's remaining way x_d − x miss every obstacle
+// (bodySweepFree: the hand's line of sight, not the point's); it stays so while the trap keeps
+// recurring there. At most `max_episodes` episodes are started in a run; after that traps are only
 // reported. So every run has at most max_episodes × 3 changes of direction.
 //
 // All state is in ArmNavigationState, sized once (makeArmNavigationState): the step allocates
@@ -107,6 +114,13 @@ double extentAlong(std::span<const geometry::Shape> obstacles, std::span<const i
 Vec3 episodeAxis(std::span<const geometry::Shape> obstacles, std::span<const int> which,
                  const Vec3& p, const Vec3& outward, const Vec3& to_target);
 
+// True when every shape of `body` (posed in `posed`, the link shapes in the base frame) translated
+// along d by any fraction in [0, 1] misses every obstacle (signed distance > 0), sampled at steps
+// no longer than half the thinnest of those shapes (its radius, or half its smallest box edge;
+// at least 1 mm). Allocates nothing.
+bool bodySweepFree(const Chain& chain, std::span<const geometry::Shape> posed, int body,
+                   std::span<const geometry::Shape> obstacles, const Vec3& d);
+
 enum class ArmTrap { none, tool, link };
 const char* toString(ArmTrap kind);
 
@@ -132,6 +146,11 @@ struct ArmNavigationState {
   int last_obstacle = -1;          // the remembered sense: the last episode's obstacle ...
   Vec3 last_axis = Vec3::UnitZ();  // ... and the axis it ended with
   ArmTrap last_trap = ArmTrap::none;  // the kind of the last trap detected
+  Vec3 trap_x = Vec3::Zero();      // the tool point where the last trap was declared [m] ...
+  bool has_trap_x = false;         // ... once one was
+  bool last_freed = false;         // the last episode ended because its way was free
+  bool strict = false;             // this episode's end also needs bodySweepFree (a recurrence)
+  int recurrences = 0;             // traps declared that recurred (strict episodes started)
   // The step's outputs:
   bool trap_now = false;           // a trap was detected at this step
   Vec3 tool_force = Vec3::Zero();  // tool episodes: Ks Vs/|Vs| [m/s^2]
