@@ -20,6 +20,7 @@
 #include "impnav/model/chain_kinematics.hpp"
 #include "impnav/model/chain_loader.hpp"
 #include "impnav/model/chain_shapes.hpp"
+#include "support/alloc_counter.hpp"
 
 namespace impnav {
 namespace {
@@ -170,7 +171,10 @@ TEST(ArmNavigation, ABodySweepIsFreeExactlyWhenNoTranslateOfItsShapesMeetsAnObst
                                                          obstacles[0]).distance);
     }
     if (std::abs(dense) < 2e-3) continue;  // grazing: the sampling decides
-    const bool got = bodySweepFree(chain, posed, 2, obstacles, d);
+    bool got = false;
+    const std::size_t allocations =
+        testsupport::countAllocations([&] { got = bodySweepFree(chain, posed, 2, obstacles, d); });
+    EXPECT_EQ(allocations, 0u);
     EXPECT_EQ(got, dense > 0.0) << trial << " dense " << dense;
     (dense > 0.0 ? free : blocked) += 1;
   }
