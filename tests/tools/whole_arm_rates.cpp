@@ -10,9 +10,10 @@
 //
 //   cmake --build --preset ci --target impnav_whole_arm_rates
 //   build/ci/tests/impnav_whole_arm_rates [SEEDS=50] [FIRST_SEED=0] [OPTIONS=clip] [FAMILY]
-// OPTIONS: clip (the defaults), or any of rescale, fade joined by '+': rescale =
-// controller.saturation rescale (Cartesian Rescaling instead of the actuators' clip), fade =
-// ArmRepulsionParams::fade_singular (the faded mass for pairs the joints can barely move);
+// OPTIONS: clip (the defaults), or any of rescale, fade, damped joined by '+': rescale =
+// controller.saturation rescale (Cartesian Rescaling instead of the actuators' clip), fade /
+// damped = ArmRepulsionParams::fade_singular true (the default) / false (the damped mass for
+// pairs the joints can barely move, the law before);
 // FAMILY: bar, shelf, table or crossing alone.
 #include <algorithm>
 #include <cstdio>
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
   const std::string options = argc > 3 ? argv[3] : "clip";
   const bool rescale = options.find("rescale") != std::string::npos;
   const bool fade = options.find("fade") != std::string::npos;
+  const bool damped = options.find("damped") != std::string::npos;
   const std::string only = argc > 4 ? argv[4] : "";
   const auto shared = std::make_shared<const Chain>(loadBundledArm("panda"));
   const Chain& arm = *shared;
@@ -58,7 +60,7 @@ int main(int argc, char** argv) {
       collided += sc.baseline_clearance < 0.0;
       ChainScenario scenario = armSceneScenario(shared, sc, true);
       if (rescale) scenario.controller.saturation = Saturation::rescale;
-      scenario.repulsion.fade_singular = fade;
+      if (fade || damped) scenario.repulsion.fade_singular = fade;
       const ArmLoopOutcome o = runArmScenario(scenario).loop;
       const bool ok = o.finite && o.min_clearance > 0.0 && o.min_self_clearance > 0.0;
       unavoidable += sc.unavoidable();

@@ -12,11 +12,11 @@
 //   speed relative to the obstacle only: moving away is never braked), and 0 for r >= R;
 //   the torque, in the decoupled form the thesis uses for the tool (τ = Jᵀ Mx F) restricted to
 //   the one direction the force acts along:
-//     τ += g m f,     m = 1 / (gᵀ M⁻¹ g + λ²)                                   [N m]
+//     τ += g m f,   m = 1/a for a = gᵀ M⁻¹ g >= ε, a/ε² below (fade_singular, default)  [N m]
 //   m is the mass the pair's distance coordinate has (its operational-space inertia [kg]), so
-//   that alone this torque makes r̈ = f exactly, like Ẍ = Fo at the tool. λ² is the damping of
-//   chain_impedance.hpp: λ² = λmax² (1 − (a/ε)²) when a = gᵀ M⁻¹ g < ε (a point the joints can
-//   barely move along n), else 0. Inside (r < 0) the field saturates at Ko R², still separating.
+//   that alone this torque makes r̈ = f exactly, like Ẍ = Fo at the tool. Below ε (a point the
+//   joints can barely move along n) it fades to 0 with a; fade_singular = false: 1/(a + λ²), λ²
+//   = λmax² (1 − (a/ε)²) of chain_impedance.hpp. Inside (r < 0) the field saturates at Ko R².
 //   The field is the gradient of the potential U(q) = Ko (R − r(q))³ / 3: τ_field = −m ∇U.
 // The thesis' tool-point case is one pair with A = the tool point; the thesis arms keep
 // repulsion.hpp (their results are the regression suite).
@@ -50,10 +50,11 @@ struct ArmRepulsionParams {
   RepulsionParams self;               // the same law between the arm's own links
   double singular_threshold = 1e-3;   // ε on a = gᵀ M⁻¹ g [1/kg]
   double max_damping2 = 1e-3;         // λmax² [1/kg]
-  // A pair the joints can barely move along its normal (a < ε): false (default) the damped mass
-  // 1/(a + λ²), which is largest, ~1/λmax², as a → 0; true the faded mass a/ε² (fadedDirectionMass),
-  // which goes to 0 with a. docs/whole-arm.md ("What fails, and why") has why and what it changes.
-  bool fade_singular = false;
+  // A pair the joints can barely move along its normal (a < ε): true (default) the faded mass
+  // a/ε² (fadedDirectionMass), which goes to 0 with a; false the damped mass 1/(a + λ²), which is
+  // largest, ~1/λmax², as a → 0 (the law before). docs/whole-arm.md ("What fails, and why") has
+  // why and what it changes.
+  bool fade_singular = true;
 };
 
 // The mass [kg] of a point's coordinate along a joint-space direction g, m = 1 / (a + λ²) with
