@@ -105,6 +105,13 @@ TEST(WholeArmSceneCrossing, TheFadedMassKeepsSeed22ClearWhereTheDampedMassWhirls
   const auto arm = std::make_shared<const Chain>(loadBundledArm("panda"));
   const testsupport::ArmScene sc = testsupport::makeArmScene(*arm, ArmSceneFamily::crossing, 22);
   ASSERT_TRUE(sc.valid);
+#if defined(__clang__)
+  // The scene is the end of a long floating-point path (draws, inverse kinematics, the baseline's
+  // run), and clang's build (the asan preset) rounds it differently: there, seed 22 makes another
+  // scene, one whose sphere passes through the fixed core (measured: fixed-core clearance
+  // −13.8 mm), so this seed's documented case exists only in the gcc build, which runs it.
+  if (sc.unavoidable()) GTEST_SKIP() << "clang makes another (unavoidable) scene from seed 22";
+#endif
   ASSERT_FALSE(sc.unavoidable());
   ChainScenario s = testsupport::armSceneScenario(arm, sc, true);
   double fastest[2] = {0.0, 0.0};
