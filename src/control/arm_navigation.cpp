@@ -217,11 +217,15 @@ void armNavigationStep(const Chain& chain, const ArmNavigationParams& p, ArmNavi
   int held = -1;
   const std::span<const geometry::Shape> posed(arm.posed.data(), arm.posed.size());
   const int tool_body = chain.dof - 1;
+  // The tool's way to the target is free: its line of sight, and for a recurring trap (strict)
+  // also the tool body's shapes carried along it.
+  auto toolWayFree = [&] {
+    return blockingObstacle(obstacles, x, xd) < 0 &&
+           (!s.strict || bodySweepFree(chain, posed, tool_body, obstacles, xd - x));
+  };
   if (s.kind == ArmTrap::tool) {
     if (!away) return endEpisode(s, true);
-    if (blockingObstacle(obstacles, x, xd) < 0 &&
-        (!s.strict || bodySweepFree(chain, posed, tool_body, obstacles, xd - x)))
-      return endEpisode(s, true);
+    if (toolWayFree()) return endEpisode(s, true);
     // the closest obstacle to the tool, as the thesis' SNS (with several, the fixed axis makes
     // their tangents alternate along the seams)
     SurfacePoint sp;
@@ -256,8 +260,7 @@ void armNavigationStep(const Chain& chain, const ArmNavigationParams& p, ArmNavi
     // tool's own line of sight is free.
     if (!away || held < 0 ||
         (!(c.distance < p.range) && !segmentBlocked(holder, c.point_a, c.point_a + (xd - x)) &&
-         blockingObstacle(obstacles, x, xd) < 0 &&
-         (!s.strict || bodySweepFree(chain, posed, tool_body, obstacles, xd - x))))
+         toolWayFree()))
       return endEpisode(s, true);
     s.shape = held;
     v1 = -c.normal;
