@@ -463,6 +463,8 @@ struct ArmScenarioOutcome {
   double max_clearance_gap = 0.0;   // max |recorded clearance − FCL's| over the rows apart [m]
   std::string recorded_closest_link;        // at the smallest recorded clearance
   int status = 0;
+  bool trap_detected = false;       // the run's summary: a trap was detected (arm_navigation.hpp)
+  double navigation_time = 0.0;     // ... and the time spent in escape episodes [s]
 };
 
 // Runs the scenario through simulate() and judges its recorded joint trajectory with FCL.
@@ -478,6 +480,8 @@ inline ArmScenarioOutcome runArmScenario(const ChainScenario& sc) {
   checker.setSelfPairs(pairs);
   ArmScenarioOutcome out;
   out.status = r.metrics.status;
+  out.trap_detected = r.metrics.trap_detected;
+  out.navigation_time = r.metrics.navigation_time;
   out.loop.min_clearance = out.loop.min_self_clearance = std::numeric_limits<double>::infinity();
   double best = std::numeric_limits<double>::infinity();
   for (const ChainStepRecord& row : r.records) {

@@ -10,10 +10,13 @@
 //
 //   cmake --build --preset ci --target impnav_whole_arm_rates
 //   build/ci/tests/impnav_whole_arm_rates [SEEDS=50] [FIRST_SEED=0] [OPTIONS=clip] [FAMILY]
-// OPTIONS: clip (the defaults), or any of rescale, fade, damped joined by '+': rescale =
+// OPTIONS: clip (the defaults), or any of rescale, fade, damped, nav, long joined by '+': rescale =
 // controller.saturation rescale (Cartesian Rescaling instead of the actuators' clip), fade /
 // damped = ArmRepulsionParams::fade_singular true (the default) / false (the damped mass for
-// pairs the joints can barely move, the law before);
+// pairs the joints can barely move, the law before); nav = the trap escape on
+// (controller.navigation, gain 1 m/s^2, as the trap families' scenarios: bench/trap_families.hpp)
+// and the run 25 s long as theirs (a trap is declared after 2 s at rest, the escape takes
+// seconds); long = the run 25 s long without the escape (what the longer time alone gives);
 // FAMILY: bar, shelf, table or crossing alone.
 #include <algorithm>
 #include <cstdio>
@@ -35,18 +38,23 @@ int main(int argc, char** argv) {
   const bool rescale = options.find("rescale") != std::string::npos;
   const bool fade = options.find("fade") != std::string::npos;
   const bool damped = options.find("damped") != std::string::npos;
+  const bool nav = options.find("nav") != std::string::npos;
+  const bool longer = nav || options.find("long") != std::string::npos;
+  constexpr double kEscapeDuration = 25.0;  // [s], the trap families' (bench/trap_families.cpp)
   const std::string only = argc > 4 ? argv[4] : "";
   const auto shared = std::make_shared<const Chain>(loadBundledArm("panda"));
   const Chain& arm = *shared;
   std::printf("| family | scenes | impedance alone collides | unavoidable (through the fixed core) | "
               "whole arm: clear (of the avoidable) | reached (5 mm) | "
-              "final error median / max [m] | min clearance, avoidable [m] |\n"
-              "|---|---|---|---|---|---|---|---|\n");
+              "final error median / max [m] | min clearance, avoidable [m] | "
+              "reached and clear | trap detected |\n"
+              "|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<std::string> failures;
   for (ArmSceneFamily f : {ArmSceneFamily::bar, ArmSceneFamily::shelf, ArmSceneFamily::table,
                            ArmSceneFamily::crossing}) {
     if (!only.empty() && only != toString(f)) continue;
-    int made = 0, collided = 0, clear = 0, reached = 0, unavoidable = 0;
+    int made = 0, collided = 0, clear = 0, reached = 0, unavoidable = 0, reached_clear = 0;
+    int trapped = 0;
     std::vector<double> errors;
     double min_clear = 1e9;
     for (int s = first; s < first + seeds; ++s) {
@@ -61,7 +69,14 @@ int main(int argc, char** argv) {
       ChainScenario scenario = armSceneScenario(shared, sc, true);
       if (rescale) scenario.controller.saturation = Saturation::rescale;
       if (fade || damped) scenario.repulsion.fade_singular = fade;
-      const ArmLoopOutcome o = runArmScenario(scenario).loop;
+      if (longer) scenario.duration = kEscapeDuration;
+      if (nav) {
+        scenario.navigation = NavigationParams{};
+        scenario.navigation.gain = 1.0;
+        scenario.navigation.enabled = true;
+      }
+      const ArmScenarioOutcome run = runArmScenario(scenario);
+      const ArmLoopOutcome& o = run.loop;
       const bool ok = o.finite && o.min_clearance > 0.0 && o.min_self_clearance > 0.0;
       unavoidable += sc.unavoidable();
       if (!sc.unavoidable()) {
@@ -69,24 +84,31 @@ int main(int argc, char** argv) {
         min_clear = std::min(min_clear, o.min_clearance);
       }
       reached += o.reached;
+      reached_clear += o.reached && ok;
+      trapped += run.trap_detected;
       errors.push_back(o.final_error);
       if (!ok || !o.reached || sc.unavoidable()) {
-        char line[400], core[120] = "";
+        char line[500], core[120] = "", navs[80] = "";
+        if (nav)
+          std::snprintf(navs, sizeof navs, ", %s, navigation %.1f s",
+                        run.trap_detected ? "trap" : "no trap", run.navigation_time);
         if (sc.unavoidable())
           std::snprintf(core, sizeof core, "UNAVOIDABLE (path %.4f m into the fixed core) ",
                         -sc.fixed_core_clearance);
         std::snprintf(line, sizeof line,
-                      "%s seed %d: %s%s%s clearance %.4f m (%s), self %.4f m, final error %.4f m",
+                      "%s seed %d: %s%s%s clearance %.4f m (%s), self %.4f m, final error %.4f m%s",
                       toString(f), s, core, ok ? "" : "COLLIDED ", o.reached ? "" : "not reached;",
-                      o.min_clearance, o.closest_link.c_str(), o.min_self_clearance, o.final_error);
+                      o.min_clearance, o.closest_link.c_str(), o.min_self_clearance, o.final_error,
+                      navs);
         failures.emplace_back(line);
       }
     }
     std::sort(errors.begin(), errors.end());
     const double median = errors.empty() ? 0.0 : errors[errors.size() / 2];
     const double worst = errors.empty() ? 0.0 : errors.back();
-    std::printf("| %s | %d | %d | %d | %d of %d | %d | %.4f / %.4f | %.4f |\n", toString(f), made,
-                collided, unavoidable, clear, made - unavoidable, reached, median, worst, min_clear);
+    std::printf("| %s | %d | %d | %d | %d of %d | %d | %.4f / %.4f | %.4f | %d | %d |\n",
+                toString(f), made, collided, unavoidable, clear, made - unavoidable, reached, median,
+                worst, min_clear, reached_clear, trapped);
     std::fflush(stdout);
   }
   std::printf("\nfailures:\n");
