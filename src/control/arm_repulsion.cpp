@@ -51,29 +51,60 @@ SelfPairExclusion exclusion(const Chain& chain, int a, int b, const std::vector<
 }
 
 
-// a = gᵀ M⁻¹ g = |L⁻¹ g|² with M = L Lᵀ (the controller's Cholesky factor): one forward
-// substitution, written out for n <= kMaxChainJoints (Eigen's dynamic-size triangular solver costs
-// several times as much at these sizes), with the reciprocals of L's diagonal computed once per
-// step (`inv_diag`). y = L⁻¹ g is left in `y`.
-using InverseDiagonal = std::array<double, kMaxChainJoints>;
+// a = gᵀ M⁻¹ g = |L⁻¹ g|² with M = L Lᵀ (the controller's Cholesky factor). L⁻¹ (lower
+// triangular) is formed once per step, on the first pair in range, by forward substitution on the
+// unit vectors; each pair's L⁻¹ g is then a triangular matrix–vector product whose rows are
+// independent (a substitution per pair is a serial chain of n²/2 dependent steps), over the
+// joints j <= `last` only (g_j = 0 past the pair's outermost body).
+struct LowerInverse {
+  std::array<double, kMaxChainJoints * kMaxChainJoints> x{};  // row-major, x[i n + j] = (L⁻¹)_ij
+  Eigen::Index n = 0;
+  bool valid = false;
+};
 
-void inverseDiagonal(const Eigen::LLT<ChainMat>& llt, Eigen::Index n, InverseDiagonal& inv) {
-  const ChainMat& L = llt.matrixLLT();
-  for (Eigen::Index i = 0; i < n; ++i) inv[static_cast<std::size_t>(i)] = 1.0 / L(i, i);
+void lowerInverse(const Eigen::LLT<ChainMat>& llt, Eigen::Index n, LowerInverse& inv) {
+  const ChainMat& L = llt.matrixLLT();  // lower triangle = L
+  inv.n = n;
+  std::array<double, kMaxChainJoints> d{};
+  for (Eigen::Index i = 0; i < n; ++i) d[static_cast<std::size_t>(i)] = 1.0 / L(i, i);
+  auto at = [&](Eigen::Index i, Eigen::Index j) -> double& {
+    return inv.x[static_cast<std::size_t>(i * n + j)];
+  };
+  for (Eigen::Index j = 0; j < n; ++j) {
+    at(j, j) = d[static_cast<std::size_t>(j)];
+    for (Eigen::Index i = j + 1; i < n; ++i) {
+      double s = 0.0;
+      for (Eigen::Index k = j; k < i; ++k) s -= L(i, k) * at(k, j);
+      at(i, j) = s * d[static_cast<std::size_t>(i)];
+    }
+  }
+  inv.valid = true;
 }
 
-double inverseMassQuadratic(const Eigen::LLT<ChainMat>& llt, const InverseDiagonal& inv,
-                            const ChainVec& g, ChainVec& y) {
-  const ChainMat& L = llt.matrixLLT();  // lower triangle = L
-  const Eigen::Index n = g.size();
+double inverseMassQuadratic(const LowerInverse& inv, const ChainVec& g, Eigen::Index last) {
+  const Eigen::Index n = inv.n;
   double a = 0.0;
   for (Eigen::Index i = 0; i < n; ++i) {
-    double s = g[i];
-    for (Eigen::Index j = 0; j < i; ++j) s -= L(i, j) * y[j];
-    y[i] = s * inv[static_cast<std::size_t>(i)];
-    a += y[i] * y[i];
+    const double* row = inv.x.data() + i * n;
+    const Eigen::Index m = std::min(i, last);
+    double y = 0.0;
+    for (Eigen::Index j = 0; j <= m; ++j) y += row[j] * g[j];
+    a += y * y;
   }
   return a;
+}
+
+// g += Jp(point)ᵀ v for a point fixed to `body` (Jp its position Jacobian, 3 x n): column i is
+// s_i × (point − p_i) for a revolute joint, s_i for a prismatic one, 0 past the body. The
+// Jacobian itself is not formed (one dot product per joint).
+void addPointJacobianTransposed(const Chain& chain, const ChainData& kin, int body,
+                                const Vec3& point, const Vec3& v, ChainVec& g) {
+  for (int i = 0; i <= body && i < chain.dof; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Vec3& s = kin.axis[k];
+    g[i] += chain.joints[k].type == ChainJointType::prismatic ? s.dot(v)
+                                                              : s.cross(point - kin.p[k]).dot(v);
+  }
 }
 
 // The bounding spheres alone (no capsule stage): for two link capsules the capsule stage would be
@@ -128,7 +159,6 @@ ArmRepulsionData makeArmRepulsionData(const Chain& chain, const ArmRepulsionMode
   d.Ja = ChainJacobian::Zero(3, n);
   d.Jb = ChainJacobian::Zero(3, n);
   d.g = ChainVec::Zero(n);
-  d.Linv_g = ChainVec::Zero(n);
   d.tau = ChainVec::Zero(n);
   return d;
 }
@@ -172,11 +202,11 @@ void armRepulsionTorque(const Chain& chain, const ArmRepulsionModel& model,
   d.closest_self_pair = {};
   d.self_clearance_exact = false;
 
-  InverseDiagonal inv_diag{};
-  inverseDiagonal(kin.llt, chain.dof, inv_diag);
+  LowerInverse linv;  // formed on the first pair in range
   // The torque of one pair with gradient d.g, distance r, distance rate rdot.
-  auto apply = [&](const RepulsionParams& law, double r, double rdot) {
-    const double a = inverseMassQuadratic(kin.llt, inv_diag, d.g, d.Linv_g);
+  auto apply = [&](const RepulsionParams& law, double r, double rdot, int last_body) {
+    if (!linv.valid) lowerInverse(kin.llt, chain.dof, linv);
+    const double a = inverseMassQuadratic(linv, d.g, std::min(last_body, chain.dof - 1));
     const double mass = p.fade_singular ? fadedDirectionMass(a, p.singular_threshold)
                                         : dampedDirectionMass(a, p.singular_threshold, p.max_damping2);
     const double f = fieldForce(law, r, rdot);
@@ -203,11 +233,11 @@ void armRepulsionTorque(const Chain& chain, const ArmRepulsionModel& model,
       }
       const int body = model.body[static_cast<std::size_t>(i)];
       if (!(res.distance < range) || body < 0) continue;
-      chainPointJacobian(chain, kin, body, res.point_a, d.Ja);
-      d.g.noalias() = -(d.Ja.transpose() * res.normal);
+      d.g.setZero();
+      addPointJacobianTransposed(chain, kin, body, res.point_a, -res.normal, d.g);
       const double rdot =
           d.g.dot(qd) + res.normal.dot(obstacles[static_cast<std::size_t>(k)].velocity);
-      const auto [f, mass] = apply(p.obstacles, res.distance, rdot);
+      const auto [f, mass] = apply(p.obstacles, res.distance, rdot, body);
       d.contacts[d.contact_count++] = {i, k, false, res.distance, f, mass, res.point_a, res.normal};
     }
     // Every skipped pair is farther than R: a candidate's distance <= R is the true minimum;
@@ -235,10 +265,11 @@ void armRepulsionTorque(const Chain& chain, const ArmRepulsionModel& model,
         d.closest_self_pair = sp;
       }
       if (!(res.distance < range)) continue;
-      chainPointJacobian(chain, kin, model.body[ia], res.point_a, d.Ja);
-      chainPointJacobian(chain, kin, model.body[ib], res.point_b, d.Jb);
-      d.g.noalias() = (d.Jb - d.Ja).transpose() * res.normal;
-      const auto [f, mass] = apply(p.self, res.distance, d.g.dot(qd));
+      d.g.setZero();
+      addPointJacobianTransposed(chain, kin, model.body[ib], res.point_b, res.normal, d.g);
+      addPointJacobianTransposed(chain, kin, model.body[ia], res.point_a, -res.normal, d.g);
+      const auto [f, mass] = apply(p.self, res.distance, d.g.dot(qd),
+                                     std::max(model.body[ia], model.body[ib]));
       d.contacts[d.contact_count++] = {sp.a, sp.b, true, res.distance, f, mass, res.point_a,
                                        res.normal};
     }

@@ -133,29 +133,36 @@ bool segmentBoxApart(const Vec3& p0, const Vec3& p1, const Box& box, DistanceRes
   const Vec3 q0 = box.rotation.transpose() * (p0 - box.center);
   const Vec3 d = box.rotation.transpose() * (p1 - p0);
   // Slab test first: a segment that meets the box (rounding at the faces included) goes to GJK.
+  // The slab ends t = (±h_i − q0_i) / d_i are also the pieces' cuts.
+  std::array<double, 8> cuts{};
+  int n = 0;
+  cuts[n++] = 0.0;
   double lo = 0.0, hi = 1.0;
+  bool parallel_outside = false;
   for (int i = 0; i < 3; ++i) {
     if (d[i] == 0.0) {
       if (std::abs(q0[i]) > h[i]) {
         lo = 2.0;  // parallel to the slab and outside it
+        parallel_outside = true;
         break;
       }
       continue;
     }
-    double ta = (-h[i] - q0[i]) / d[i], tb = (h[i] - q0[i]) / d[i];
-    if (ta > tb) std::swap(ta, tb);
-    lo = std::max(lo, ta);
-    hi = std::min(hi, tb);
+    const double tm = (-h[i] - q0[i]) / d[i], tp = (h[i] - q0[i]) / d[i];
+    if (tm > 0.0 && tm < 1.0) cuts[n++] = tm;
+    if (tp > 0.0 && tp < 1.0) cuts[n++] = tp;
+    lo = std::max(lo, std::min(tm, tp));
+    hi = std::min(hi, std::max(tm, tp));
   }
   if (lo <= hi + 1e-12) return false;
-  std::array<double, 8> cuts{};
-  int n = 0;
-  cuts[n++] = 0.0;
-  for (int i = 0; i < 3; ++i) {
-    if (d[i] == 0.0) continue;
-    for (const double c : {-h[i], h[i]}) {
-      const double t = (c - q0[i]) / d[i];
-      if (t > 0.0 && t < 1.0) cuts[n++] = t;
+  if (parallel_outside) {  // the break above skipped the cuts of the later axes
+    n = 1;
+    for (int i = 0; i < 3; ++i) {
+      if (d[i] == 0.0) continue;
+      for (const double c : {-h[i], h[i]}) {
+        const double t = (c - q0[i]) / d[i];
+        if (t > 0.0 && t < 1.0) cuts[n++] = t;
+      }
     }
   }
   cuts[n++] = 1.0;

@@ -121,8 +121,8 @@ struct ArmRepulsionData {
   std::vector<geometry::CandidatePair> candidates;
   std::vector<ArmContact> contacts;            // the first `contact_count` are valid
   std::size_t contact_count = 0;
-  ChainJacobian Ja, Jb;                        // scratch (3 x n)
-  ChainVec g, Linv_g;                          // scratch (n): g, L⁻¹ g (M = L Lᵀ)
+  ChainJacobian Ja, Jb;                        // scratch (3 x n), for callers (src/bench)
+  ChainVec g;                                  // scratch (n): the pair's gradient g
   ChainVec tau;                                // the repulsion torque [N m] (n)
   // Clearances of the last step (only for a law that is enabled; else +infinity). Exact when a
   // pair was within R; else (exact = false) R itself, a lower bound (every pair is farther).
