@@ -334,6 +334,101 @@ bool segmentCylinderApart(const Vec3& p0, const Vec3& p1, const Cylinder& cyl, D
   return accept(t, at(t));
 }
 
+// A cylinder's cap planes (as A) against a convex core B: the cylinder lies in the slab
+// {|axis · (x − c)| <= h/2}, so its distance to B is at least σ axis · (s − c) − h/2 for s = B's
+// support point along −σ axis (σ = ±1), and equal to it when s projects onto the cap's disk (the
+// cap's point below s is then a point of the cylinder at that distance). Fills r and returns
+// true in that case only (B apart from the cap plane, s over the disk).
+bool capFaceApart(const Cylinder& cyl, const Core& other, DistanceResult& r) {
+  const double hh = 0.5 * cyl.height;
+  for (const double sigma : {1.0, -1.0}) {
+    const Vec3 n = sigma * cyl.axis;
+    const Vec3 s = detail::support(other, -n) - other.margin * n;
+    const Vec3 rel = s - cyl.center;
+    const double z = rel.dot(n);
+    const double gap = z - hh;
+    if (!(gap > 0.0)) continue;
+    if ((rel - z * n).squaredNorm() > cyl.radius * cyl.radius) return false;
+    r.distance = gap;
+    r.point_b = s;
+    r.point_a = s - gap * n;
+    r.normal = n;
+    return true;
+  }
+  return false;
+}
+
+// A box's face planes (as A) against a convex core B, as capFaceApart for the box's six faces:
+// the distance is at least the gap of B's support point beyond any face plane, and equal to it
+// when that point projects onto the face (within the other two half sizes).
+bool boxFaceApart(const Box& box, const Core& other, DistanceResult& r) {
+  const Vec3 h = 0.5 * box.size;
+  for (int i = 0; i < 3; ++i)
+    for (const double sigma : {1.0, -1.0}) {
+      const Vec3 n = sigma * box.rotation.col(i);
+      const Vec3 s = detail::support(other, -n) - other.margin * n;
+      const Vec3 q = box.rotation.transpose() * (s - box.center);
+      const double gap = sigma * q[i] - h[i];
+      if (!(gap > 0.0)) continue;
+      const int j = (i + 1) % 3, k = (i + 2) % 3;
+      if (std::abs(q[j]) > h[j] || std::abs(q[k]) > h[k]) continue;
+      r.distance = gap;
+      r.point_b = s;
+      r.point_a = s - gap * n;
+      r.normal = n;
+      return true;
+    }
+  return false;
+}
+
+// A cylinder's side (as A): the cylinder lies in the capsule of its axis segment and radius, so
+// its distance to B is at least the capsule's, `core` (the axis segment (as A) against B, apart);
+// when the capsule's closest point is on the side (core.normal across the axis) it is a point
+// of the cylinder and the two are equal. Fills r (A = the cylinder) and returns true then.
+bool sideApart(const Cylinder& cyl, const DistanceResult& core, DistanceResult& r) {
+  if (!(core.distance > cyl.radius) || std::abs(core.normal.dot(cyl.axis)) > 1e-12) return false;
+  r = addMargins(core, cyl.radius, 0.0);
+  return true;
+}
+
+// Box (as A) against a cylinder (as B), apart, where the contact involves a box face, the
+// cylinder's cap or its side (not a box edge or vertex against the rim): false otherwise.
+bool boxCylinderApart(const Box& box, const Cylinder& cyl, DistanceResult& r) {
+  DistanceResult t;
+  if (capFaceApart(cyl, detail::coreOf(box), t)) {
+    r = swapped(t);
+    return true;
+  }
+  if (boxFaceApart(box, detail::coreOf(cyl), r)) return true;
+  const Vec3 e = 0.5 * cyl.height * cyl.axis;
+  DistanceResult core;
+  if (segmentBoxApart(cyl.center - e, cyl.center + e, box, core) && sideApart(cyl, core, t)) {
+    r = swapped(t);
+    return true;
+  }
+  return false;
+}
+
+// Cylinder (as A) against a cylinder (as B), apart, where the contact involves a cap's face or a
+// side (not rim against rim): false otherwise.
+bool cylinderCylinderApart(const Cylinder& a, const Cylinder& b, DistanceResult& r) {
+  DistanceResult t;
+  if (capFaceApart(a, detail::coreOf(b), r)) return true;
+  if (capFaceApart(b, detail::coreOf(a), t)) {
+    r = swapped(t);
+    return true;
+  }
+  const Vec3 ea = 0.5 * a.height * a.axis, eb = 0.5 * b.height * b.axis;
+  DistanceResult core;
+  if (segmentCylinderApart(a.center - ea, a.center + ea, b, core) && sideApart(a, core, r))
+    return true;
+  if (segmentCylinderApart(b.center - eb, b.center + eb, a, core) && sideApart(b, core, t)) {
+    r = swapped(t);
+    return true;
+  }
+  return false;
+}
+
 // Any non-half-space shape (as A) against a half-space (as B).
 DistanceResult againstHalfSpace(const Core& k, const HalfSpace& h) {
   const Vec3 s = detail::support(k, -h.normal) - k.margin * h.normal;
@@ -362,27 +457,33 @@ DistanceResult halfSpaces(const HalfSpace& a, const HalfSpace& b) {
   return r;
 }
 
-// Pairs with A's kind <= B's kind (ShapeKind order), B not a half-space.
-DistanceResult ordered(const Shape& a, const Shape& b) {
+// Pairs with A's kind <= B's kind (ShapeKind order), B not a half-space: the closed forms; false
+// (r untouched) where the pair needs GJK/EPA.
+bool orderedClosedForm(const Shape& a, const Shape& b, DistanceResult& r) {
   const ShapeKind ka = kindOf(a), kb = kindOf(b);
   if (ka == ShapeKind::sphere) {
     const Sphere& s = std::get<Sphere>(a);
     switch (kb) {
       case ShapeKind::sphere: {
         const Sphere& t = std::get<Sphere>(b);
-        return inflate(s.center, t.center, s.radius, t.radius, Vec3::UnitX());
+        r = inflate(s.center, t.center, s.radius, t.radius, Vec3::UnitX());
+        return true;
       }
       case ShapeKind::capsule: {
         const Capsule& c = std::get<Capsule>(b);
         const Vec3 ab = c.b - c.a;
         const double den = ab.squaredNorm();
         const double t = den > 0.0 ? std::clamp((s.center - c.a).dot(ab) / den, 0.0, 1.0) : 0.0;
-        return inflate(s.center, c.a + t * ab, s.radius, c.radius,
-                       den > 0.0 ? perpendicular(ab) : Vec3(Vec3::UnitX()));
+        r = inflate(s.center, c.a + t * ab, s.radius, c.radius,
+                    den > 0.0 ? perpendicular(ab) : Vec3(Vec3::UnitX()));
+        return true;
       }
-      case ShapeKind::box: return addMargins(pointBox(s.center, std::get<Box>(b)), s.radius, 0.0);
+      case ShapeKind::box:
+        r = addMargins(pointBox(s.center, std::get<Box>(b)), s.radius, 0.0);
+        return true;
       case ShapeKind::cylinder:
-        return addMargins(pointCylinder(s.center, std::get<Cylinder>(b)), s.radius, 0.0);
+        r = addMargins(pointCylinder(s.center, std::get<Cylinder>(b)), s.radius, 0.0);
+        return true;
       default: break;
     }
   }
@@ -395,18 +496,33 @@ DistanceResult ordered(const Shape& a, const Shape& b) {
     const Vec3 x = u.cross(w);
     const Vec3 fallback = x.norm() > 1e-12 * u.norm() * w.norm() ? Vec3(x.normalized())
                                                                  : perpendicular(u);
-    return inflate(c.a + s * u, e.a + t * w, c.radius, e.radius, fallback);
+    r = inflate(c.a + s * u, e.a + t * w, c.radius, e.radius, fallback);
+    return true;
   }
   if (ka == ShapeKind::capsule && kb == ShapeKind::box) {
     const Capsule& c = std::get<Capsule>(a);
-    DistanceResult r;
-    if (segmentBoxApart(c.a, c.b, std::get<Box>(b), r)) return addMargins(r, c.radius, 0.0);
+    DistanceResult core;
+    if (!segmentBoxApart(c.a, c.b, std::get<Box>(b), core)) return false;
+    r = addMargins(core, c.radius, 0.0);
+    return true;
   }
   if (ka == ShapeKind::capsule && kb == ShapeKind::cylinder) {
     const Capsule& c = std::get<Capsule>(a);
-    DistanceResult r;
-    if (segmentCylinderApart(c.a, c.b, std::get<Cylinder>(b), r)) return addMargins(r, c.radius, 0.0);
+    DistanceResult core;
+    if (!segmentCylinderApart(c.a, c.b, std::get<Cylinder>(b), core)) return false;
+    r = addMargins(core, c.radius, 0.0);
+    return true;
   }
+  if (ka == ShapeKind::box && kb == ShapeKind::cylinder)
+    return boxCylinderApart(std::get<Box>(a), std::get<Cylinder>(b), r);
+  if (ka == ShapeKind::cylinder && kb == ShapeKind::cylinder)
+    return cylinderCylinderApart(std::get<Cylinder>(a), std::get<Cylinder>(b), r);
+  return false;  // box–box
+}
+
+DistanceResult ordered(const Shape& a, const Shape& b) {
+  DistanceResult r;
+  if (orderedClosedForm(a, b, r)) return r;
   const Core ca = detail::coreOf(a), cb = detail::coreOf(b);
   return addMargins(detail::coreDistance(ca, cb), ca.margin, cb.margin);
 }
@@ -434,6 +550,18 @@ DistanceResult signedDistance(const Shape& a, const Shape& b) {
     return swapped(againstHalfSpace(detail::coreOf(b), std::get<HalfSpace>(a)));
   if (rank(ka) <= rank(kb)) return ordered(a, b);
   return swapped(ordered(b, a));
+}
+
+bool closedFormDistance(const Shape& a, const Shape& b, DistanceResult& r) {
+  const ShapeKind ka = kindOf(a), kb = kindOf(b);
+  if (ka == ShapeKind::halfspace || kb == ShapeKind::halfspace) {
+    r = signedDistance(a, b);
+    return true;
+  }
+  if (rank(ka) <= rank(kb)) return orderedClosedForm(a, b, r);
+  if (!orderedClosedForm(b, a, r)) return false;
+  r = swapped(r);
+  return true;
 }
 
 }  // namespace impnav::geometry

@@ -298,3 +298,87 @@ TEST(CapsuleCylinder, ExactWhereTheCoreSegmentMissesTheCylinder) {
 
 }  // namespace
 }  // namespace impnav::geometry
+
+namespace impnav::geometry {
+namespace {
+
+// Box–cylinder and cylinder–cylinder where closedFormDistance answers (distance.cpp:
+// boxCylinderApart, cylinderCylinderApart): apart, with the contact on a box face, a cap's face
+// or a cylinder's side — each a lower bound (a face plane, the capsule around the cylinder) met
+// by a point of the shapes. On random pairs until 10,000 of them are on that path (the rest,
+// penetrating or rim-against-rim or box-edge-against-rim, run GJK/EPA and are covered by
+// DistancePair above): the certificate at 1e-12 m (witnesses on the surfaces, difference =
+// distance·normal, gap(normal) = distance, no random direction better); the same as
+// signedDistance, and the mirror pair; FCL's distance (GJK at 1e-12) within 1e-6 m and FCL's
+// witness pair never closer (+1e-11); FCL's collide says apart; moved to touch, the distance is
+// 0 to 1e-12 m (whichever path answers it).
+void exactCylinderPairs(ShapeKind ka, ShapeKind kb, int seed, const char* name) {
+  ShapeSampler rnd(impnav::testsupport::testSeed() + seed);
+  int pairs = 0, tried = 0, apart = 0, compared = 0, touch_exact = 0;
+  double worst_cert = 0.0, worst_fcl = 0.0, worst_upper = -1.0, worst_touch = 0.0;
+  for (int k = 0; pairs < kPairsPerCase && k < 20 * kPairsPerCase; ++k) {
+    const Shape a = rnd.shape(ka);
+    const Shape b = rnd.shape(kb);
+    ++tried;
+    DistanceResult r;
+    const bool exact = closedFormDistance(a, b, r);
+    const DistanceResult g = signedDistance(a, b);
+    apart += g.distance > 0.0;
+    if (!exact) continue;
+    ++pairs;
+    EXPECT_GE(r.distance, 0.0) << name << " only apart #" << k;
+    EXPECT_EQ(r.distance, g.distance) << name << " signedDistance takes it #" << k;
+    EXPECT_EQ(r.point_a, g.point_a) << name << " #" << k;
+    worst_cert = std::max(worst_cert, expectConsistent(a, b, r, 1e-12, name, k));
+    for (int q = 0; q < 8; ++q) {
+      const double better = gap(a, b, rnd.unit()) - r.distance;
+      EXPECT_LE(better, 1e-12) << name << " a direction separates better #" << k;
+      worst_cert = std::max(worst_cert, better);
+    }
+    DistanceResult m;
+    EXPECT_TRUE(closedFormDistance(b, a, m)) << name << " mirror #" << k;
+    // (cylinder–cylinder swapped tries the lower bounds in another order: rounding may differ)
+    EXPECT_NEAR(m.distance, r.distance, 1e-15) << name << " mirror #" << k;
+    if (r.distance > 1e-6) {
+      ++compared;
+      EXPECT_FALSE(testsupport::fclCollide(a, b)) << name << " FCL sign #" << k;
+      const testsupport::FclDistance f = testsupport::fclDistance(a, b, false, 1e-12);
+      worst_fcl = std::max(worst_fcl, std::abs(f.distance - r.distance));
+      EXPECT_NEAR(f.distance, r.distance, 1e-6) << name << " FCL distance #" << k;
+      if (std::abs(pointSdf(a, f.point_a)) < 1e-12 && std::abs(pointSdf(b, f.point_b)) < 1e-12) {
+        worst_upper = std::max(worst_upper, r.distance - (f.point_b - f.point_a).norm());
+        EXPECT_LE(r.distance, (f.point_b - f.point_a).norm() + 1e-11) << name << " FCL pair #" << k;
+      }
+    }
+    // moved to touch: the closed form where it still applies (a gap of +-1e-17 may send the
+    // pair to GJK/EPA, whose tolerance at contact is kCurvedTolerance)
+    const Shape bt = translated(b, -r.distance * r.normal);
+    DistanceResult rt;
+    if (closedFormDistance(a, bt, rt)) {
+      ++touch_exact;
+      worst_touch = std::max(worst_touch, std::abs(rt.distance));
+      EXPECT_NEAR(rt.distance, 0.0, 1e-12) << name << " touching #" << k;
+    } else {
+      EXPECT_NEAR(signedDistance(a, bt).distance, 0.0, kCurvedTolerance) << name << " touching #" << k;
+    }
+  }
+  EXPECT_GT(touch_exact, kPairsPerCase / 4) << name;
+  EXPECT_EQ(pairs, kPairsPerCase) << name;
+  EXPECT_GT(compared, kPairsPerCase / 2) << name;
+  std::printf("[geometry] %s, closed form: %d pairs of %d tried (%d apart: %.0f %% of them exact) "
+              "| certificate worst %.1e | |ours-FCL| worst %.1e over %d | ours - FCL pair %.1e | "
+              "touch %.1e (%d on the closed form)\n",
+              name, pairs, tried, apart, 100.0 * pairs / std::max(apart, 1), worst_cert, worst_fcl,
+              compared, worst_upper, worst_touch, touch_exact);
+}
+
+TEST(BoxCylinder, ExactWhereAFaceOrTheSideIsInContact) {
+  exactCylinderPairs(ShapeKind::box, ShapeKind::cylinder, 5151, "box-cylinder");
+}
+
+TEST(CylinderCylinder, ExactWhereACapOrASideIsInContact) {
+  exactCylinderPairs(ShapeKind::cylinder, ShapeKind::cylinder, 6161, "cylinder-cylinder");
+}
+
+}  // namespace
+}  // namespace impnav::geometry

@@ -35,6 +35,13 @@ struct DistanceResult {
 // Signed distance and witnesses of two shapes in the same frame.
 DistanceResult signedDistance(const Shape& a, const Shape& b);
 
+// The closed-form part of signedDistance: true, and r = signedDistance(a, b), when the pair is
+// answered without GJK/EPA (always, except capsule–box and capsule–cylinder whose core segment
+// meets the other shape, box–box, box–cylinder and cylinder–cylinder that penetrate or whose
+// contact is a box edge or vertex or a rim against a rim; docs/geometry.md, Methods); false, r
+// unspecified, otherwise. For tests and benchmarks of the exact paths.
+bool closedFormDistance(const Shape& a, const Shape& b, DistanceResult& r);
+
 // The result for (b, a) from the result for (a, b).
 inline DistanceResult swapped(const DistanceResult& r) {
   return {r.distance, r.point_b, r.point_a, -r.normal};
