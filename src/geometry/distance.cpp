@@ -9,9 +9,12 @@
 //   squared distance along the segment, minimized piece by piece);
 //   a capsule against a cylinder when its core segment misses the cylinder (the convex signed
 //   distance along the segment: side and cap minima in closed form, a rim minimum as the root of
-//   its monotone slope, bracketed).
+//   its monotone slope, bracketed);
+//   box–cylinder and cylinder–cylinder when apart with the contact on a box face, a cap's face or
+//   a cylinder's side (a face plane's bound met by the other's support point, or the capsule
+//   around a cylinder met on its side).
 // Everything else (capsule–box and capsule–cylinder with the segment meeting the shape, box–box,
-// box–cylinder, cylinder–cylinder) runs GJK/EPA on the cores.
+// box–cylinder and cylinder–cylinder penetrating or in a rim contact) runs GJK/EPA on the cores.
 #include "impnav/geometry/distance.hpp"
 
 #include <algorithm>

@@ -12,7 +12,8 @@
 // Methods (docs/geometry.md): closed forms for every pair whose cores are points or segments
 // (sphere = point ⊕ ball, capsule = segment ⊕ ball) against points, segments, boxes' point
 // queries, cylinders' point queries, and for every shape against a half-space (support
-// function); GJK on the cores (radii added afterwards, exactly) for the others, with EPA for
+// function), and for box–cylinder and cylinder–cylinder pairs that are apart with a face, cap or
+// side contact; GJK on the cores (radii added afterwards, exactly) for the others, with EPA for
 // penetrating cores. GJK and EPA terminate exactly on polytope pairs (box–box, capsule–box) and
 // converge to ~1e-10 m on curved ones (cylinders). No heap allocation, no virtual calls.
 // Two half-spaces: a finite answer only when their normals are opposite; else −infinity.
