@@ -40,6 +40,12 @@ add_executable(impnav_trap_escape_rates EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_
 target_include_directories(impnav_trap_escape_rates PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(impnav_trap_escape_rates PRIVATE impnav impnav_fcl_check impnav_warnings impnav_build_flags)
 
+# One trap-family scene step by step with the escape (docs/trap-escape.md, "Collisions"): built
+# only when asked for (--target impnav_trap_escape_trace).
+add_executable(impnav_trap_escape_trace EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/tools/trap_escape_trace.cpp)
+target_include_directories(impnav_trap_escape_trace PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(impnav_trap_escape_trace PRIVATE impnav impnav_warnings impnav_build_flags)
+
 # An outside project finds the installed impnav with find_package(impnav).
 add_test(NAME find_package_consumer
   COMMAND ${CMAKE_COMMAND}

@@ -7,7 +7,9 @@
 
 #include "impnav/control/flags.hpp"
 #include "impnav/geometry/distance.hpp"
+#include "impnav/model/chain_crba.hpp"
 #include "impnav/model/chain_forward_dynamics.hpp"
+#include "impnav/model/chain_kinematics.hpp"
 #include "loop_checks.hpp"
 
 namespace impnav {
@@ -63,21 +65,50 @@ void navigationStep(const ChainScenario& sc, ChainLoop& l, double t) {
 
 }  // namespace
 
-bool applyJointStops(const Chain& chain, ChainVec& q, ChainVec& qd) {
-  bool stopped = false;
-  for (int i = 0; i < chain.dof; ++i) {
+bool applyJointStops(const Chain& chain, ChainData& work, ChainVec& q, ChainVec& qd) {
+  const int n = chain.dof;
+  bool stopped = false, into = false;
+  for (int i = 0; i < n; ++i) {
     const ChainJoint& j = chain.joints[i];
     if (q[i] > j.q_max) {
       q[i] = j.q_max;
-      if (qd[i] > 0.0) qd[i] = 0.0;
       stopped = true;
+      into |= qd[i] > 0.0;
     } else if (q[i] < j.q_min) {
       q[i] = j.q_min;
-      if (qd[i] < 0.0) qd[i] = 0.0;
       stopped = true;
+      into |= qd[i] < 0.0;
     }
   }
-  return stopped;
+  if (!into) return stopped;
+  // M⁻¹ at the new posture (work.M is overwritten with it; the factor stays in work.llt)
+  chainKinematics(chain, work, q);
+  chainMassMatrix(chain, work);
+  work.llt.compute(work.M);
+  work.M.setIdentity();
+  work.llt.solveInPlace(work.M);
+  const ChainMat& Minv = work.M;
+  // outward rate of joint i on its stop (> 0: moving out), 0 when it is not on one
+  auto outward = [&](int i) {
+    const ChainJoint& j = chain.joints[i];
+    if (q[i] >= j.q_max) return std::max(0.0, qd[i]);
+    if (q[i] <= j.q_min) return std::max(0.0, -qd[i]);
+    return 0.0;
+  };
+  constexpr int kSweeps = 20;
+  for (int sweep = 0; sweep < kSweeps; ++sweep) {
+    bool violated = false;
+    for (int i = 0; i < n; ++i) {
+      if (outward(i) <= 0.0) continue;
+      violated = true;
+      // the impulse on joint i alone that brings q̇_i to 0: q̇ ← q̇ − M⁻¹ e_i q̇_i / (M⁻¹)_ii
+      qd -= Minv.col(i) * (qd[i] / Minv(i, i));
+    }
+    if (!violated) break;
+  }
+  for (int i = 0; i < n; ++i)  // what the sweeps left (round-off, or more stops than sweeps)
+    if (outward(i) > 0.0) qd[i] = 0.0;
+  return true;
 }
 
 ChainLoop makeChainLoop(const ChainScenario& sc) {
@@ -340,7 +371,7 @@ RunMetrics simulate(const ChainScenario& sc, ChainTrajectorySink& sink, const Si
       m.error = RunError{k + 1, static_cast<double>(k + 1) * sc.dt, *fault};
       break;
     }
-    if (sc.joint_stops && applyJointStops(chain, loop.q, loop.qd)) ++m.joint_stop_steps;
+    if (sc.joint_stops && applyJointStops(chain, loop.plant, loop.q, loop.qd)) ++m.joint_stop_steps;
     if (progress && k % progress_every == 0)
       progress(static_cast<double>(k) / static_cast<double>(n_steps));
     if (options.stop && k % kStopPollSteps == 0 && options.stop()) {

@@ -82,7 +82,7 @@ PoseNavRun runPose(ChainScenario s, bool orientation, double Ko, double Bo) {
     out.final_err = (rec.x - rec.target).norm();
     if (k == steps) break;
     chainAdvance(s, loop);
-    if (s.joint_stops) applyJointStops(*s.chain, loop.q, loop.qd);
+    if (s.joint_stops) applyJointStops(*s.chain, loop.plant, loop.q, loop.qd);
   }
   out.trap = loop.navigation.nav.trap_detected;
   out.reached = out.final_err <= s.tolerance;

@@ -97,8 +97,17 @@ void chainControl(const ChainScenario& scenario, ChainLoop& loop, double t, Chai
 void chainAdvance(const ChainScenario& scenario, ChainLoop& loop);
 
 // The joint stops simulate() applies after each step (with scenario.joint_stops): a joint past
-// its limit is put back on it and its rate toward the outside zeroed. True if one acted.
-bool applyJointStops(const Chain& chain, ChainVec& q, ChainVec& qd);
+// its limit is put back on it, and the joints' rates get the plastic impulse of the stops: the
+// impulse τ̂ acting on the stopped joints only (q̇ ← q̇ + M⁻¹ τ̂) that leaves no stopped joint
+// moving outward, found by projecting q̇ in the metric M onto each stop's half-space {q̇_i
+// inward} in turn until none is violated (20 sweeps at most, then any remainder is zeroed).
+// Each projection removes ½ q̇_i² / (M⁻¹)_ii of kinetic energy, so a stop never adds any; the
+// other joints get the stop's reaction, as a real mechanical stop gives them. (Zeroing q̇_i alone,
+// the law before, leaves the rest of the arm moving as if joint i still moved and can raise
+// ½ q̇ᵀ M q̇: by 11 W in the Panda trap scene box 24 with joint 2 on its stop, docs/trap-escape.md.)
+// `work` holds M at the new q (its kinematics, M and factor are overwritten; the loop's
+// `plant`). True if a stop acted. Allocates nothing.
+bool applyJointStops(const Chain& chain, ChainData& work, ChainVec& q, ChainVec& qd);
 
 // Runs the scenario, streaming each recorded row to `sink` (the first step, every
 // record_every-th, the last, and a failing step).
