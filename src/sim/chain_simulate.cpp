@@ -1,6 +1,7 @@
 #include "impnav/sim/chain_simulate.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -88,26 +89,57 @@ bool applyJointStops(const Chain& chain, ChainData& work, ChainVec& q, ChainVec&
   work.M.setIdentity();
   work.llt.solveInPlace(work.M);
   const ChainMat& Minv = work.M;
-  // outward rate of joint i on its stop (> 0: moving out), 0 when it is not on one
-  auto outward = [&](int i) {
+  // +1: on the upper stop, −1: on the lower one, 0: free
+  auto side = [&](int i) {
     const ChainJoint& j = chain.joints[i];
-    if (q[i] >= j.q_max) return std::max(0.0, qd[i]);
-    if (q[i] <= j.q_min) return std::max(0.0, -qd[i]);
-    return 0.0;
+    return q[i] >= j.q_max ? 1 : (q[i] <= j.q_min ? -1 : 0);
   };
-  constexpr int kSweeps = 20;
-  for (int sweep = 0; sweep < kSweeps; ++sweep) {
-    bool violated = false;
-    for (int i = 0; i < n; ++i) {
-      if (outward(i) <= 0.0) continue;
-      violated = true;
-      // the impulse on joint i alone that brings q̇_i to 0: q̇ ← q̇ − M⁻¹ e_i q̇_i / (M⁻¹)_ii
-      qd -= Minv.col(i) * (qd[i] / Minv(i, i));
+  // The active set A of stops that push: the impulse λ on A (q̇ = q̇0 + M⁻¹ E_A λ) that makes
+  // q̇_A = 0; a stop whose λ would pull (its sign not against its side) leaves A, a stop joint
+  // left moving outward joins it (the small complementarity problem of a plastic impact).
+  const ChainVec qd0 = qd;
+  std::array<int, kMaxChainJoints> active{};
+  std::array<bool, kMaxChainJoints> in{};
+  for (int i = 0; i < n; ++i) in[static_cast<std::size_t>(i)] = side(i) * qd0[i] > 0.0;
+  ChainMat S(n, n);
+  ChainVec lambda(n), rhs(n);
+  for (int iteration = 0; iteration < 4 * n; ++iteration) {
+    int m = 0;
+    for (int i = 0; i < n; ++i)
+      if (in[static_cast<std::size_t>(i)]) active[static_cast<std::size_t>(m++)] = i;
+    qd = qd0;
+    if (m > 0) {
+      for (int a = 0; a < m; ++a) {
+        rhs[a] = -qd0[active[static_cast<std::size_t>(a)]];
+        for (int b = 0; b < m; ++b)
+          S(a, b) = Minv(active[static_cast<std::size_t>(a)], active[static_cast<std::size_t>(b)]);
+      }
+      lambda.head(m) = S.topLeftCorner(m, m).ldlt().solve(rhs.head(m));
+      for (int a = 0; a < m; ++a) qd += Minv.col(active[static_cast<std::size_t>(a)]) * lambda[a];
     }
-    if (!violated) break;
+    // the most pulling stop leaves; else a stop joint moving outward joins; else done
+    int worst = -1;
+    double worst_pull = 0.0;
+    for (int a = 0; a < m; ++a) {
+      const int i = active[static_cast<std::size_t>(a)];
+      const double pull = side(i) * lambda[a];  // > 0: the impulse pulls the joint outward
+      if (pull > worst_pull) {
+        worst_pull = pull;
+        worst = i;
+      }
+    }
+    if (worst >= 0) {
+      in[static_cast<std::size_t>(worst)] = false;
+      continue;
+    }
+    int joins = -1;
+    for (int i = 0; i < n && joins < 0; ++i)
+      if (!in[static_cast<std::size_t>(i)] && side(i) * qd[i] > 1e-12) joins = i;
+    if (joins < 0) break;
+    in[static_cast<std::size_t>(joins)] = true;
   }
-  for (int i = 0; i < n; ++i)  // what the sweeps left (round-off, or more stops than sweeps)
-    if (outward(i) > 0.0) qd[i] = 0.0;
+  for (int i = 0; i < n; ++i)  // round-off only (the set above is exact)
+    if (side(i) * qd[i] > 0.0) qd[i] = 0.0;
   return true;
 }
 

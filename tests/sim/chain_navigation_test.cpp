@@ -8,6 +8,7 @@
 //     and escaped without touching;
 //   - a trap that opens while the arm waits (a rising bin), one that closes in front of it (a
 //     rising shutter);
+//   - a Panda escape with a joint resting on its stop (trap scene box 24) touches nothing;
 //   - steps in navigation allocate nothing.
 #include <gtest/gtest.h>
 
@@ -15,6 +16,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "impnav/bench/trap_families.hpp"
 #include "impnav/control/flags.hpp"
 #include "impnav/geometry/distance.hpp"
 #include "impnav/model/chain_inverse_kinematics.hpp"
@@ -87,18 +89,7 @@ Judged runAndJudge(const ChainScenario& s) {
 
 // The joint stops simulate() applies after each step (sim/chain_simulate.cpp), for the loops
 // stepped by hand here.
-void stops(const Chain& chain, ChainLoop& l) {
-  for (int i = 0; i < chain.dof; ++i) {
-    const ChainJoint& j = chain.joints[i];
-    if (l.q[i] > j.q_max) {
-      l.q[i] = j.q_max;
-      l.qd[i] = std::min(l.qd[i], 0.0);
-    } else if (l.q[i] < j.q_min) {
-      l.q[i] = j.q_min;
-      l.qd[i] = std::max(l.qd[i], 0.0);
-    }
-  }
-}
+void stops(const Chain& chain, ChainLoop& l) { applyJointStops(chain, l.plant, l.q, l.qd); }
 
 // A bin (three walls 2 cm thick, 20 cm high) open toward the start, its back wall across the
 // line start → target: a concave trap (a box face or edge alone is not one for this arm: the
@@ -234,6 +225,40 @@ TEST(ChainNavigation, ATrapThatClosesInFrontOfTheArm) {
       EXPECT_GT(j.run.metrics.final_error, 0.2);
     }
   }
+}
+
+// Panda trap scene box 24 (bench/trap_families.hpp) with the escape: in its link episode joint 2
+// rests on its upper stop while the arm slides along the box. With the stop that zeroed joint
+// 2's rate alone, each step raised the kinetic energy (11 W at 17.6 s) and link 5 went 159 mm
+// into the box (docs/trap-escape.md, "Collisions"); with the plastic impulse no link touches
+// (the independent checker on every recorded posture).
+TEST(ChainNavigation, APandaEscapeWithAJointOnItsStopTouchesNothing) {
+  const bench::TrapArm arm = bench::makeTrapArm("panda");
+  const bench::TrapScene scene = bench::makeTrapScene(arm, bench::TrapFamily::box, 24);
+  ASSERT_TRUE(scene.valid);
+  const ChainScenario s = bench::withEscape(scene.scenario, true);
+  const ChainSimResult run = simulate(s);
+  EXPECT_EQ(run.metrics.status, 0);
+  EXPECT_GT(run.metrics.joint_stop_steps, 0);
+  // the checker with the controller's self pairs (as impnav_trap_escape_rates judges them)
+  const std::vector<geometry::MovingShape> obstacles = movingShapes(s.obstacles);
+  const ArmRepulsionModel model = makeArmRepulsionModel(
+      *s.chain, obstacles.size(), std::span<const ChainVec>(&s.home, 1), selfPairNear(s));
+  testsupport::FclArmChecker checker(*s.chain, obstacles);
+  std::vector<std::pair<int, int>> pairs;
+  for (const ShapePair& p : model.self_pairs) pairs.emplace_back(p.a, p.b);
+  checker.setSelfPairs(pairs);
+  double fcl_min = 1e9, fcl_self = 1e9;
+  int navigation_rows = 0;
+  for (const ChainStepRecord& r : run.records) {
+    const testsupport::ArmStepClearance c = checker.check(r.q, r.t);
+    fcl_min = std::min(fcl_min, c.obstacles);
+    fcl_self = std::min(fcl_self, c.self);
+    navigation_rows += r.mode == ControlMode::navigation;
+  }
+  EXPECT_GT(navigation_rows, 0);
+  EXPECT_GT(fcl_min, 0.0);
+  EXPECT_GT(fcl_self, 0.0);
 }
 
 // Steps in both kinds of episode (the bin: a tool episode; the held elbow: a link episode)

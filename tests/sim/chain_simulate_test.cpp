@@ -9,9 +9,11 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <random>
 
 #include "impnav/control/flags.hpp"
 #include "impnav/io/scenario.hpp"
+#include "impnav/model/chain_crba.hpp"
 #include "impnav/model/chain_kinematics.hpp"
 #include "impnav/model/chain_loader.hpp"
 #include "impnav/model/chain_shapes.hpp"
@@ -124,6 +126,66 @@ TEST(ChainSimulate, JointStopsHoldTheLimits) {
   EXPECT_EQ(r.metrics.status, 0);
   EXPECT_GT(r.metrics.joint_stop_steps, 0);
   EXPECT_LE(r.metrics.max_joint_limit_excursion, 0.0);
+}
+
+// The stops are a plastic impact (chain_simulate.hpp): on 2000 random Panda states with one to
+// three joints past their limits and random rates, after applyJointStops every joint is within
+// its limits, no stopped joint moves outward, the kinetic energy ½ q̇ᵀ M q̇ (M at the stopped
+// posture) never grows, and the change of rate is an impulse on the stopped joints only (M Δq̇
+// is zero on every other joint). Zeroing the stopped joint's rate alone (the law before) breaks
+// the last two on most of these states: it leaves the other joints moving as if it still moved.
+TEST(ChainSimulate, JointStopsAreAPlasticImpactThatNeverAddsEnergy) {
+  const Chain chain = loadBundledArm("panda");
+  const int n = chain.dof;
+  ChainData work = makeChainData(chain);
+  ChainData ref = makeChainData(chain);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0), v(-3.0, 3.0);
+  int grew_if_zeroed = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    ChainVec q(n), qd(n);
+    for (int i = 0; i < n; ++i) {
+      const ChainJoint& j = chain.joints[static_cast<std::size_t>(i)];
+      q[i] = j.q_min + (0.05 + 0.9 * u(rng)) * (j.q_max - j.q_min);
+      qd[i] = v(rng);
+    }
+    const int stops = 1 + trial % 3;
+    for (int k = 0; k < stops; ++k) {
+      const int i = static_cast<int>(u(rng) * n) % n;
+      const ChainJoint& j = chain.joints[static_cast<std::size_t>(i)];
+      q[i] = u(rng) < 0.5 ? j.q_max + 0.01 * u(rng) : j.q_min - 0.01 * u(rng);
+    }
+    ChainVec q1 = q, qd1 = qd;
+    ASSERT_TRUE(applyJointStops(chain, work, q1, qd1));
+    chainKinematics(chain, ref, q1);
+    chainMassMatrix(chain, ref);
+    const double before = 0.5 * qd.dot(ref.M * qd), after = 0.5 * qd1.dot(ref.M * qd1);
+    EXPECT_LE(after, before * (1.0 + 1e-12) + 1e-15) << trial;
+    const ChainVec impulse = ref.M * (qd1 - qd);
+    ChainVec zeroed = qd;  // the law before, for comparison
+    for (int i = 0; i < n; ++i) {
+      const ChainJoint& j = chain.joints[static_cast<std::size_t>(i)];
+      ASSERT_LE(q1[i], j.q_max);
+      ASSERT_GE(q1[i], j.q_min);
+      const bool on_max = q[i] > j.q_max, on_min = q[i] < j.q_min;
+      if (on_max) {
+        EXPECT_LE(qd1[i], 0.0) << trial;
+      }
+      if (on_min) {
+        EXPECT_GE(qd1[i], 0.0) << trial;
+      }
+      if (!on_max && !on_min) {
+        EXPECT_NEAR(impulse[i], 0.0, 1e-9 * (1.0 + impulse.norm())) << trial;
+      }
+      if ((on_max && qd[i] > 0.0) || (on_min && qd[i] < 0.0)) zeroed[i] = 0.0;
+    }
+    grew_if_zeroed += 0.5 * zeroed.dot(ref.M * zeroed) > before * (1.0 + 1e-9);
+  }
+  // the old law raised the energy on a good part of these states: the test can tell them apart
+  EXPECT_GT(grew_if_zeroed, 100);
+  ChainVec q(n), qd = ChainVec::Constant(n, 1.0);
+  for (int i = 0; i < n; ++i) q[i] = chain.joints[static_cast<std::size_t>(i)].q_max + 0.01;
+  EXPECT_EQ(testsupport::countAllocations([&] { applyJointStops(chain, work, q, qd); }), 0u);
 }
 
 // The thesis elbow arm written as a URDF, run as an arm from a file, against the built-in elbow3

@@ -187,7 +187,7 @@ int main(int argc, char** argv) {
     if (k == steps) break;
     qd_before = l.qd;
     chainAdvance(sc, l);
-    if (print) {
+    if (print && contacts) {
       std::printf("    qdd");
       for (int i = 0; i < n; ++i) std::printf(" %.1f", l.qdd[i]);
       std::printf("  qd");
@@ -212,7 +212,7 @@ int main(int argc, char** argv) {
     }
     const ChainVec qd_free = l.qd;
     const bool stopped = sc.joint_stops && applyJointStops(chain, l.plant, l.q, l.qd);
-    if (print && stopped) {
+    if (print && contacts && stopped) {
       std::printf("    joint stop acted:");
       for (int i = 0; i < n; ++i)
         if (qd_free[i] != l.qd[i]) std::printf(" joint %d q %.4f qd %.4f -> 0", i + 1, l.q[i], qd_free[i]);

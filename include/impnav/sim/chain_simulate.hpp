@@ -98,11 +98,12 @@ void chainAdvance(const ChainScenario& scenario, ChainLoop& loop);
 
 // The joint stops simulate() applies after each step (with scenario.joint_stops): a joint past
 // its limit is put back on it, and the joints' rates get the plastic impulse of the stops: the
-// impulse τ̂ acting on the stopped joints only (q̇ ← q̇ + M⁻¹ τ̂) that leaves no stopped joint
-// moving outward, found by projecting q̇ in the metric M onto each stop's half-space {q̇_i
-// inward} in turn until none is violated (20 sweeps at most, then any remainder is zeroed).
-// Each projection removes ½ q̇_i² / (M⁻¹)_ii of kinetic energy, so a stop never adds any; the
-// other joints get the stop's reaction, as a real mechanical stop gives them. (Zeroing q̇_i alone,
+// impulse τ̂ acting on the stopped joints only (q̇ ← q̇ + M⁻¹ τ̂, each stop's impulse pushing
+// inward) that leaves no stopped joint moving outward: the projection of q̇ in the metric M onto
+// {q̇_A = 0} for the active set A of stops that push (found by adding a stop joint that moves
+// outward and dropping one whose impulse would pull). A projection in the metric M never raises
+// ½ q̇ᵀ M q̇, so a stop never adds energy; the other joints get the stop's reaction, as a real
+// mechanical stop gives them. (Zeroing q̇_i alone,
 // the law before, leaves the rest of the arm moving as if joint i still moved and can raise
 // ½ q̇ᵀ M q̇: by 11 W in the Panda trap scene box 24 with joint 2 on its stop, docs/trap-escape.md.)
 // `work` holds M at the new q (its kinematics, M and factor are overwritten; the loop's
