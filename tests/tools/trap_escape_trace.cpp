@@ -213,9 +213,12 @@ int main(int argc, char** argv) {
     const ChainVec qd_free = l.qd;
     const bool stopped = sc.joint_stops && applyJointStops(chain, l.plant, l.q, l.qd);
     if (print && contacts && stopped) {
-      std::printf("    joint stop acted:");
-      for (int i = 0; i < n; ++i)
-        if (qd_free[i] != l.qd[i]) std::printf(" joint %d q %.4f qd %.4f -> 0", i + 1, l.q[i], qd_free[i]);
+      std::printf("    joint stop acted, on a stop:");
+      for (int i = 0; i < n; ++i) {
+        const ChainJoint& j = chain.joints[static_cast<std::size_t>(i)];
+        if (l.q[i] >= j.q_max || l.q[i] <= j.q_min)
+          std::printf(" joint %d (q %.4f, q̇ %.4f -> %.4f)", i + 1, l.q[i], qd_free[i], l.qd[i]);
+      }
       chainKinematics(chain, d2, l.q);
       chainMassMatrix(chain, d2);
       std::printf("; kinetic energy %.5f -> %.5f J\n", 0.5 * qd_free.dot(d2.M * qd_free),
