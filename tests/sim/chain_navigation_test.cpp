@@ -236,6 +236,12 @@ TEST(ChainNavigation, APandaEscapeWithAJointOnItsStopTouchesNothing) {
   const bench::TrapArm arm = bench::makeTrapArm("panda");
   const bench::TrapScene scene = bench::makeTrapScene(arm, bench::TrapFamily::box, 24);
   ASSERT_TRUE(scene.valid);
+  // the scene this test is about (made by gcc; another compiler may round the draws otherwise,
+  // as with crossing seed 22 of the whole-arm scenes): its box's centre
+  const auto* box = std::get_if<geometry::Box>(&scene.scenario.obstacles.at(0).shape.shape);
+  ASSERT_NE(box, nullptr);
+  if ((box->center - Vec3(0.37526205126590018, -0.28103563831984024, 0.44746290850379278)).norm() > 1e-9)
+    GTEST_SKIP() << "this build draws another scene from box seed 24";
   const ChainScenario s = bench::withEscape(scene.scenario, true);
   const ChainSimResult run = simulate(s);
   EXPECT_EQ(run.metrics.status, 0);
