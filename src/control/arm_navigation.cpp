@@ -140,6 +140,9 @@ ArmNavigationState makeArmNavigationState(const Chain& chain, std::size_t max_ob
   s.g = ChainVec::Zero(n);
   s.Minv_g = ChainVec::Zero(n);
   s.J = ChainJacobian::Zero(3, n);
+  s.body_distance.assign(static_cast<std::size_t>(n), 0.0);
+  s.body_point.assign(static_cast<std::size_t>(n), Vec3::Zero());
+  s.body_normal.assign(static_cast<std::size_t>(n), Vec3::UnitX());
   return s;
 }
 
@@ -151,6 +154,7 @@ void armNavigationStep(const Chain& chain, const ArmNavigationParams& p, ArmNavi
   s.trap_now = false;
   s.tool_force.setZero();
   s.tau.setZero();
+  s.held_bodies = 0;
   const std::span<const geometry::Shape> obstacles(arm.obstacles.data(),
                                                    std::min(obstacle_count, arm.obstacles.size()));
   const double slow2 = p.law.trap_speed * p.law.trap_speed;
@@ -244,12 +248,22 @@ void armNavigationStep(const Chain& chain, const ArmNavigationParams& p, ArmNavi
     gap = closestContact(arm, p.range, closest) >= 0 ? 0.0 : sp.distance;
     speed2 = xdot.squaredNorm();
   } else {
-    // the link shape closest to the holder (every shape: it may have left the range)
+    // the link shape closest to the holder (every shape: it may have left the range), and each
+    // body's closest shape
     const geometry::Shape& holder = obstacles[static_cast<std::size_t>(s.obstacle)];
     geometry::DistanceResult c;
+    std::fill(s.body_distance.begin(), s.body_distance.end(),
+              std::numeric_limits<double>::infinity());
     for (std::size_t i = 0; i < arm.posed.size(); ++i) {
-      if (chain.shapes[i].body < 0) continue;
+      const int b = chain.shapes[i].body;
+      if (b < 0) continue;
       const geometry::DistanceResult r = geometry::signedDistance(arm.posed[i], holder);
+      const auto bi = static_cast<std::size_t>(b);
+      if (r.distance < s.body_distance[bi]) {
+        s.body_distance[bi] = r.distance;
+        s.body_point[bi] = r.point_a;
+        s.body_normal[bi] = r.normal;
+      }
       if (r.distance < c.distance) {
         c = r;
         held = static_cast<int>(i);
@@ -295,13 +309,34 @@ void armNavigationStep(const Chain& chain, const ArmNavigationParams& p, ArmNavi
     s.tool_force = p.law.gain * dir - p.stiffness * std::max(0.0, gap - p.range) * v1;
     return;
   }
-  // The link's tangential force at its closest point, decoupled along its direction.
   s.g.noalias() = s.J.transpose() * dir;
   s.Minv_g = s.g;
   kin.llt.solveInPlace(s.Minv_g);
-  const double mass =
-      dampedDirectionMass(s.g.dot(s.Minv_g), p.singular_threshold, p.max_damping2);
-  s.tau = (mass * p.law.gain) * s.g;
+  if (!p.every_held_link) {
+    // The closest link's tangential force at its closest point, decoupled along its direction.
+    const double mass =
+        dampedDirectionMass(s.g.dot(s.Minv_g), p.singular_threshold, p.max_damping2);
+    s.tau = (mass * p.law.gain) * s.g;
+    s.held_bodies = 1;
+    return;
+  }
+  // Every held body's tangential force at its closest point, each decoupled along its own
+  // tangent V1_b × N0 (the held body's is `dir`), each at the full gain.
+  s.tau = dampedDirectionMass(s.g.dot(s.Minv_g), p.singular_threshold, p.max_damping2) * s.g;
+  s.held_bodies = 1;
+  const int held_body = chain.shapes[static_cast<std::size_t>(held)].body;
+  for (int b = 0; b < chain.dof; ++b) {
+    const auto bi = static_cast<std::size_t>(b);
+    if (b == held_body || !(s.body_distance[bi] < p.range)) continue;
+    const Vec3 t = navigationDirection<3>(Vec3(-s.body_normal[bi]), nav);
+    chainPointJacobian(chain, kin, b, s.body_point[bi], s.J);
+    s.g.noalias() = s.J.transpose() * t;
+    s.Minv_g = s.g;
+    kin.llt.solveInPlace(s.Minv_g);
+    s.tau += dampedDirectionMass(s.g.dot(s.Minv_g), p.singular_threshold, p.max_damping2) * s.g;
+    ++s.held_bodies;
+  }
+  s.tau *= p.law.gain;
 }
 
 }  // namespace impnav

@@ -171,6 +171,7 @@ ChainLoop makeChainLoop(const ChainScenario& sc) {
   l.nav_params.stiffness = sc.controller.stiffness;
   l.nav_params.singular_threshold = sc.repulsion.singular_threshold;
   l.nav_params.max_damping2 = sc.repulsion.max_damping2;
+  l.nav_params.every_held_link = sc.navigation_every_held_link;
   if (sc.target_orientation)
     l.target.orientation = ChainOrientationTarget{sc.target_orientation->normalized().toRotationMatrix(),
                                                   Vec3::Zero(), Vec3::Zero()};

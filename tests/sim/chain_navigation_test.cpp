@@ -9,6 +9,8 @@
 //   - a trap that opens while the arm waits (a rising bin), one that closes in front of it (a
 //     rising shutter);
 //   - a Panda escape with a joint resting on its stop (trap scene box 24) touches nothing;
+//   - an arm held at several links at once (a trap family's bar scene) escapes: every held body
+//     gets its own tangent;
 //   - steps in navigation allocate nothing.
 #include <gtest/gtest.h>
 
@@ -72,11 +74,20 @@ struct Judged {
   int trap_rows = 0;
 };
 
-Judged runAndJudge(const ChainScenario& s) {
+// self_pairs: judge the scenario's self pairs (those the controller repels, as the trap rates
+// program does: an arm's adjacent shapes always touch), else every pair.
+Judged runAndJudge(const ChainScenario& s, bool self_pairs = false) {
   Judged j;
   j.run = simulate(s);
   const std::vector<geometry::MovingShape> obstacles = movingShapes(s.obstacles);
   testsupport::FclArmChecker checker(*s.chain, obstacles);
+  if (self_pairs) {
+    const ArmRepulsionModel model = makeArmRepulsionModel(
+        *s.chain, obstacles.size(), std::span<const ChainVec>(&s.home, 1), selfPairNear(s));
+    std::vector<std::pair<int, int>> pairs;
+    for (const ShapePair& p : model.self_pairs) pairs.emplace_back(p.a, p.b);
+    checker.setSelfPairs(pairs);
+  }
   for (const ChainStepRecord& r : j.run.records) {
     const testsupport::ArmStepClearance c = checker.check(r.q, r.t);
     j.fcl_min = std::min(j.fcl_min, c.obstacles);
@@ -265,6 +276,55 @@ TEST(ChainNavigation, APandaEscapeWithAJointOnItsStopTouchesNothing) {
   EXPECT_GT(navigation_rows, 0);
   EXPECT_GT(fcl_min, 0.0);
   EXPECT_GT(fcl_self, 0.0);
+}
+
+// An arm held at several links at once: the trap family `bar` (bench/trap_families.hpp) on the
+// Panda, seed 2 — a bar across the forearm's way, the tool's way free. With the link force on the
+// closest link alone (the default) the arm stays held (not reached at 25 s, 0.2 m short). With
+// `every_held_link` two or more bodies are within R of the bar at once in its link episode and
+// each gets its own tangent V1_b × N0: it reaches its target and no link touches (FCL on every
+// recorded posture, self pairs included); the steps with several held bodies allocate nothing.
+TEST(ChainNavigation, AnArmHeldAtSeveralLinksEscapesWithATangentForEach) {
+  const bench::TrapArm arm = bench::makeTrapArm("panda");
+  const bench::TrapScene scene = bench::makeTrapScene(arm, bench::TrapFamily::bar, 2);
+  ASSERT_TRUE(scene.valid);
+  const Judged closest = runAndJudge(bench::withEscape(scene.scenario, true));
+  EXPECT_TRUE(closest.run.metrics.trap_detected);
+  EXPECT_GT(closest.run.metrics.final_error, 0.1);
+
+  ChainScenario s = bench::withEscape(scene.scenario, true);
+  s.navigation_every_held_link = true;
+  ChainLoop loop = makeChainLoop(s);
+  ChainStepRecord rec;
+  int most_held = 0;
+  long k = 0;
+  for (; static_cast<double>(k) * s.dt < s.duration && most_held < 2; ++k) {
+    chainControl(s, loop, static_cast<double>(k) * s.dt, rec);
+    if (loop.navigation.nav.mode == ControlMode::navigation) {
+      EXPECT_EQ(loop.navigation.kind, ArmTrap::link);
+      most_held = std::max(most_held, loop.navigation.held_bodies);
+    }
+    chainAdvance(s, loop);
+    stops(*s.chain, loop);
+  }
+  ASSERT_GE(most_held, 2);
+  const long k0 = k;
+  const std::size_t n = testsupport::countAllocations([&] {
+    for (; k < k0 + 200; ++k) {
+      chainControl(s, loop, static_cast<double>(k) * s.dt, rec);
+      chainAdvance(s, loop);
+      stops(*s.chain, loop);
+    }
+  });
+  EXPECT_EQ(n, 0u);
+
+  const Judged esc = runAndJudge(s, true);
+  EXPECT_TRUE(esc.run.metrics.trap_detected);
+  EXPECT_EQ(esc.run.metrics.status, 0);
+  EXPECT_LE(esc.run.metrics.final_error, s.tolerance);
+  EXPECT_GT(esc.navigation_rows, 0);
+  EXPECT_GT(esc.fcl_min, 0.0);
+  EXPECT_GT(esc.fcl_self, 0.0);
 }
 
 // Steps in both kinds of episode (the bin: a tool episode; the held elbow: a link episode)

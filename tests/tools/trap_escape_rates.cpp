@@ -9,7 +9,9 @@
 //   cmake --build --preset ci --target impnav_trap_escape_rates
 //   build/ci/tests/impnav_trap_escape_rates [SEEDS=50] [FIRST=0] [ARMS=panda,elbow3 | panda,ur5e,elbow3]
 //     [FAMILIES=all] [SATURATION=none]   (none | rescale: controller.saturation of every run,
-//     docs/schemes.md)
+//     docs/schemes.md) [LINKS=closest]   (closest | every: the link episode's force on the
+//     closest held link only, the default, or on every body within R of the holder:
+//     ArmNavigationParams::every_held_link)
 //   build/ci/tests/impnav_trap_escape_rates --yaml DIR ARM FAMILY SEED   (the scene as two
 //     scenario files, DIR/<name>_escape.yaml and DIR/<name>_plain.yaml, for `impnav run`)
 #include <algorithm>
@@ -151,8 +153,14 @@ int main(int argc, char** argv) {
   }
   const Saturation saturation =
       argc > 5 && std::string(argv[5]) == "rescale" ? Saturation::rescale : Saturation::none;
+  if (argc > 6 && std::string(argv[6]) != "closest" && std::string(argv[6]) != "every") {
+    std::fprintf(stderr, "LINKS must be closest or every, got %s\n", argv[6]);
+    return 2;
+  }
+  const bool every = argc > 6 && std::string(argv[6]) == "every";
   const auto withSaturation = [&](ChainScenario s) {
     s.controller.saturation = saturation;
+    s.navigation_every_held_link = every;
     return s;
   };
 

@@ -17,6 +17,8 @@
 // (controller.navigation, gain 1 m/s^2, as the trap families' scenarios: bench/trap_families.hpp)
 // and the run 25 s long as theirs (a trap is declared after 2 s at rest, the escape takes
 // seconds); long = the run 25 s long without the escape (what the longer time alone gives);
+// every (with nav) = the link episode's force on every body within R of the holder
+// (ArmNavigationParams::every_held_link);
 // FAMILY: bar, shelf, table or crossing alone.
 #include <algorithm>
 #include <cstdio>
@@ -74,6 +76,7 @@ int main(int argc, char** argv) {
         scenario.navigation = NavigationParams{};
         scenario.navigation.gain = 1.0;
         scenario.navigation.enabled = true;
+        scenario.navigation_every_held_link = options.find("every") != std::string::npos;
       }
       const ArmScenarioOutcome run = runArmScenario(scenario);
       const ArmLoopOutcome& o = run.loop;

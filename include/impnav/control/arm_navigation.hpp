@@ -39,7 +39,13 @@
 //     tangential force along Vs = V1 × N0 at its closest point p to the holder (V1 the holder's
 //     outward normal there, N0 chosen at the start as above), in the decoupled form of the
 //     repulsion (arm_repulsion.hpp): τ = g m Ks, g = Jpᵀ Vs/|Vs|, m = 1/(gᵀ M⁻¹ g + λ²).
-//     The link slides round the holder's surface (over a bar, along a board to its edge, out of a
+//     With `every_held_link` (off by default: docs/trap-escape.md has why) every other body b
+//     with a shape within R of the holder gets its own such force too, at its own closest point
+//     p_b to the holder along its own tangent V1_b × N0 (V1_b the holder's outward normal at p_b,
+//     the same axis N0), each decoupled and at the full gain: τ = Ks Σ_b g_b m_b. An arm held at
+//     several links at once (a forearm and a wrist on a bar) then moves them all round the holder
+//     about N0, instead of pulling the closest one round while the others stay pressed on it.
+//     The links slide round the holder's surface (over a bar, along a board to its edge, out of a
 //     gap). The held point p is the closest point of any link shape to the holder at each step;
 //     the episode ends when no link is within R of the holder, p's line of sight is free (the
 //     segment p → p + (x_d − x): the point carried along the tool's remaining way, misses the
@@ -133,6 +139,8 @@ struct ArmNavigationParams {
   double singular_threshold = 1e-3;  // ε, λmax² of the link force's mass (arm_repulsion.hpp)
   double max_damping2 = 1e-3;
   int max_episodes = 8;            // episodes started in a run at most
+  bool every_held_link = false;    // link episodes: a tangent for every body within R of the
+                                   // holder, not only the closest one's
 };
 
 struct ArmNavigationState {
@@ -155,9 +163,13 @@ struct ArmNavigationState {
   bool trap_now = false;           // a trap was detected at this step
   Vec3 tool_force = Vec3::Zero();  // tool episodes: Ks Vs/|Vs| [m/s^2]
   ChainVec tau;                    // link episodes: the link force's torque [N m] (n)
+  int held_bodies = 0;             // link episodes: the bodies given a tangent at this step
   // scratch
   ChainJacobian J;                 // 3 x n
   ChainVec g, Minv_g;              // n
+  std::vector<double> body_distance;  // per body: its closest shape's distance to the holder [m]
+  std::vector<Vec3> body_point;    // ... that shape's closest point [m]
+  std::vector<Vec3> body_normal;   // ... and the unit normal from it toward the holder
 };
 
 ArmNavigationState makeArmNavigationState(const Chain& chain, std::size_t max_obstacles);

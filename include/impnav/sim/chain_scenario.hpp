@@ -87,6 +87,9 @@ struct ChainScenario {
   // controller.repulsion). Traps are detected (trap_detected) with the default trap_speed and
   // trap_time whenever the obstacle repulsion acts, as for the thesis arms.
   NavigationParams navigation;
+  // No scenario key (the rates programs set it): the link episode's force on every body within R
+  // of the holder (ArmNavigationParams::every_held_link), off by default.
+  bool navigation_every_held_link = false;
 
   static ArmRepulsionParams defaultArmRepulsion() {
     ArmRepulsionParams p;
