@@ -22,8 +22,6 @@ ChainImpedanceData makeChainImpedanceData(const Chain& model) {
   d.tau_bias = ChainVec::Zero(n);
   d.tau_force = ChainVec::Zero(n);
   d.tau_fixed = ChainVec::Zero(n);
-  d.effort_limit = ChainVec::Zero(n);
-  for (int i = 0; i < n; ++i) d.effort_limit[i] = model.joints[i].effort_limit;
   d.tau_null = ChainVec::Zero(n);
   d.tau_limits = ChainVec::Zero(n);
   d.tau = ChainVec::Zero(n);
@@ -62,9 +60,13 @@ void threeDTask(const ChainImpedanceParams& p, ChainImpedanceData& d, int n) {
   d.P.noalias() -= m.J.transpose() * d.Jbar.transpose();
 }
 
-// τ = τ_fixed + α scratch (scratch: the part that scales), rescaling.hpp.
-void rescaleScratch(ChainImpedanceData& d, ChainVec& tau) {
-  const BasicRescaleResult<ChainVec> r = rescaleTorque(d.tau_fixed, d.scratch, d.effort_limit);
+// τ = τ_fixed + α scratch (scratch: the part that scales) within the model's effort limits,
+// rescaling.hpp.
+void rescaleScratch(const Chain& model, ChainImpedanceData& d, ChainVec& tau) {
+  const auto limit = [&model](Eigen::Index i) {
+    return model.joints[static_cast<std::size_t>(i)].effort_limit;
+  };
+  const BasicRescaleResult<ChainVec> r = rescaleTorque(d.tau_fixed, d.scratch, limit);
   tau = r.tau;
   d.scale = r.scale;
   d.rescaled = r.rescaled;
@@ -73,8 +75,8 @@ void rescaleScratch(ChainImpedanceData& d, ChainVec& tau) {
 
 }  // namespace
 
-void chainImpedanceTorque(const Chain& model, const ChainImpedanceParams& p, ChainImpedanceData& d,
-                          const ChainVec& q, const ChainVec& qd, const ChainTarget& target) {
+void chainImpedanceTerms(const Chain& model, const ChainImpedanceParams& p, ChainImpedanceData& d,
+                         const ChainVec& q, const ChainVec& qd, const ChainTarget& target) {
   const int n = model.dof;
   ChainData& m = d.model;
   chainKinematics(model, m, q);
@@ -140,10 +142,17 @@ void chainImpedanceTorque(const Chain& model, const ChainImpedanceParams& p, Cha
     else
       d.tau_force.noalias() = m.J.transpose() * (d.Lambda * d.F);
     d.tau_fixed = d.tau_task - d.tau_force + d.tau_bias + d.tau_limits;
+  }
+}
+
+void chainImpedanceTorque(const Chain& model, const ChainImpedanceParams& p, ChainImpedanceData& d,
+                          const ChainVec& q, const ChainVec& qd, const ChainTarget& target) {
+  chainImpedanceTerms(model, p, d, q, qd, target);
+  if (p.saturation == Saturation::rescale) {
     d.scratch = d.tau_force + d.tau_null;
-    rescaleScratch(d, d.tau);
+    rescaleScratch(model, d, d.tau);
   } else if (p.clip) {
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < model.dof; ++i) {
       const double lim = model.joints[i].effort_limit;
       if (std::abs(d.tau[i]) > lim) {
         d.tau[i] = std::clamp(d.tau[i], -lim, lim);
@@ -153,9 +162,10 @@ void chainImpedanceTorque(const Chain& model, const ChainImpedanceParams& p, Cha
   }
 }
 
-void chainRescaleTorque(ChainImpedanceData& d, const ChainVec& extra, ChainVec& tau) {
+void chainRescaleTorque(const Chain& model, ChainImpedanceData& d, const ChainVec& extra,
+                        ChainVec& tau) {
   d.scratch = d.tau_force + d.tau_null + extra;
-  rescaleScratch(d, tau);
+  rescaleScratch(model, d, tau);
 }
 
 }  // namespace impnav

@@ -60,7 +60,7 @@ void navigationStep(const ChainScenario& sc, ChainLoop& l, double t) {
   l.target.position = x + nav.tool_force / sc.controller.stiffness;
   l.target.velocity.setZero();
   l.target.acceleration.setZero();
-  chainImpedanceTorque(*sc.chain, sc.controller, l.control, l.q, l.qd, l.target);
+  chainImpedanceTerms(*sc.chain, sc.controller, l.control, l.q, l.qd, l.target);
   l.target.position = sc.target.positionAt(t);  // the record keeps the real target
 }
 
@@ -184,7 +184,8 @@ void chainControl(const ChainScenario& sc, ChainLoop& l, double t, ChainStepReco
   l.target.position = sc.target.positionAt(t);
   l.target.velocity = sc.target.velocityAt(t);
   l.target.acceleration = targetAcceleration(sc.target, t);
-  chainImpedanceTorque(chain, sc.controller, l.control, l.q, l.qd, l.target);
+  // The terms only: the torque is clipped or rescaled once, below, with the repulsion's.
+  chainImpedanceTerms(chain, sc.controller, l.control, l.q, l.qd, l.target);
   const ChainImpedanceData& c = l.control;
 
   // The whole arm: repulsion (its torque added before the actuators' clip) and the clearances.
@@ -202,7 +203,7 @@ void chainControl(const ChainScenario& sc, ChainLoop& l, double t, ChainStepReco
   if (l.repel) l.commanded += l.arm_data.tau;
   if (l.detect_traps) l.commanded += l.navigation.tau;  // a link episode's force (else 0)
   const bool rescale = sc.controller.saturation == Saturation::rescale;
-  if (!l.commanded.allFinite() || !c.tau.allFinite()) {
+  if (!l.commanded.allFinite() || !c.tau.allFinite() || (rescale && !c.tau_force.allFinite())) {
     flags |= kFlagClamped;
     l.commanded.setZero();
     l.tau.setZero();
@@ -213,7 +214,7 @@ void chainControl(const ChainScenario& sc, ChainLoop& l, double t, ChainStepReco
       l.tau.setZero();  // here: the torques that scale with the command beside τ_force + τ_null
       if (l.repel) l.tau += l.arm_data.tau;
       if (l.detect_traps) l.tau += l.navigation.tau;
-      chainRescaleTorque(l.control, l.tau, l.commanded);
+      chainRescaleTorque(chain, l.control, l.tau, l.commanded);
       if (c.rescaled) flags |= kFlagRescaled;
       if (c.bias_saturated) flags |= kFlagBiasSaturated;
     }

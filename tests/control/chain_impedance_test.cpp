@@ -383,6 +383,65 @@ TEST(ChainImpedance, RescalingReportsABiasThatAloneBreaksALimit) {
   for (int i = 0; i < 7; ++i) EXPECT_LE(std::abs(c.tau[i]), arm.joints[i].effort_limit);
 }
 
+// The simulation's path computes the terms once and saturates once: chainImpedanceTerms leaves
+// τ as the plain sum of the parts, unsaturated, and chainRescaleTorque with no extra torque then
+// gives chainImpedanceTorque's rescaled τ, α and flags bit for bit (the 3-D and the 6-D task, a
+// weak Panda whose limits bind, and a bias that alone breaks a limit); with the clip,
+// chainImpedanceTorque's τ is the terms' sum clipped to the model's limits.
+TEST(ChainImpedance, TheTermsAndOneRescalingAreTheRescaledTorque) {
+  ChainImpedanceParams p;
+  p.saturation = Saturation::rescale;
+  p.stiffness = 100.0;
+  const ChainVec zero = ChainVec::Zero(7);
+  ChainVec tau = zero;
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int rescaled = 0, bias_saturated = 0, clipped = 0;
+  for (int s = 0; s < 40; ++s) {
+    const Chain weak = weakPanda(s < 20 ? 0.3 : 0.1);  // 0.1: gravity alone breaks a limit
+    ChainImpedanceData whole = makeChainImpedanceData(weak), terms = makeChainImpedanceData(weak);
+    ChainVec q = pandaReady(), qd(7);
+    for (int i = 0; i < 7; ++i) {
+      q[i] += 0.6 * u(rng);
+      qd[i] = u(rng);
+    }
+    ChainTarget t;
+    t.position = Vec3(0.4 + 0.2 * u(rng), 0.2 * u(rng), 0.4 + 0.2 * u(rng));
+    if (s % 2)
+      t.orientation = ChainOrientationTarget{rotationFromRpy(Vec3(kPi, 0.0, u(rng))),
+                                             Vec3::Zero(), Vec3::Zero()};
+    p.saturation = Saturation::rescale;
+    chainImpedanceTorque(weak, p, whole, q, qd, t);
+    chainImpedanceTerms(weak, p, terms, q, qd, t);
+    const ChainVec sum = terms.tau_task + terms.tau_bias + terms.tau_null + terms.tau_limits;
+    ASSERT_EQ(terms.tau, sum) << "sample " << s;
+    ASSERT_EQ(terms.scale, 1.0);
+    ASSERT_FALSE(terms.rescaled || terms.clipped || terms.bias_saturated);
+    ASSERT_EQ(terms.tau_fixed, whole.tau_fixed);
+    ASSERT_EQ(terms.tau_force, whole.tau_force);
+    chainRescaleTorque(weak, terms, zero, tau);
+    ASSERT_EQ(tau, whole.tau) << "sample " << s;
+    ASSERT_EQ(terms.scale, whole.scale);
+    ASSERT_EQ(terms.rescaled, whole.rescaled);
+    ASSERT_EQ(terms.bias_saturated, whole.bias_saturated);
+    rescaled += whole.rescaled && !whole.bias_saturated;
+    bias_saturated += whole.bias_saturated;
+
+    p.saturation = Saturation::none;
+    chainImpedanceTorque(weak, p, whole, q, qd, t);
+    chainImpedanceTerms(weak, p, terms, q, qd, t);
+    for (int i = 0; i < 7; ++i) {
+      const double lim = weak.joints[static_cast<std::size_t>(i)].effort_limit;
+      ASSERT_EQ(whole.tau[i], std::clamp(terms.tau[i], -lim, lim));
+    }
+    clipped += whole.clipped;
+  }
+  // every case was met
+  EXPECT_GT(rescaled, 5);
+  EXPECT_GT(bias_saturated, 5);
+  EXPECT_GT(clipped, 5);
+}
+
 TEST(ChainImpedance, AllocatesNothing) {
   const Chain arm = loadBundledArm("panda");
   ChainImpedanceData c = makeChainImpedanceData(arm);
@@ -411,7 +470,8 @@ TEST(ChainImpedance, AllocatesNothing) {
   ChainVec tau = ChainVec::Zero(7);
   const std::size_t m = testsupport::countAllocations([&] {
     for (int k = 0; k < 10; ++k) chainImpedanceTorque(weak, p, w, q, qd, k % 2 ? t : pose);
-    chainRescaleTorque(w, extra, tau);
+    chainImpedanceTerms(weak, p, w, q, qd, pose);
+    chainRescaleTorque(weak, w, extra, tau);
   });
   EXPECT_EQ(m, 0u);
   EXPECT_TRUE(w.rescaled);

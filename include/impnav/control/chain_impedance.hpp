@@ -83,7 +83,6 @@ struct ChainImpedanceData {
   // With saturation = rescale: τ_force = Jᵀ Λ F (J6 for a pose task), τ_fixed = τ0, the part that
   // does not scale (τ_task − τ_force + τ_bias + τ_limits); τ = τ_fixed + scale (τ_force + τ_null).
   ChainVec tau_force, tau_fixed;
-  ChainVec effort_limit;              // the joints' effort limits (n) [N m] or [N]
   ChainVec scratch;
   bool limits_active = false;         // a joint-limit damper acted
   bool clipped = false;               // a torque was clipped
@@ -95,15 +94,26 @@ struct ChainImpedanceData {
 
 ChainImpedanceData makeChainImpedanceData(const Chain& model);
 
-// Fills data.tau for the state (q, q̇) and the target. Allocates nothing.
+// Fills data.tau for the state (q, q̇) and the target: chainImpedanceTerms, then clipped or
+// rescaled (params.clip, params.saturation) within the model's effort limits. Allocates nothing.
 void chainImpedanceTorque(const Chain& model, const ChainImpedanceParams& params,
                           ChainImpedanceData& data, const ChainVec& q, const ChainVec& qd,
                           const ChainTarget& target);
 
-// Cartesian Rescaling of the last chainImpedanceTorque (saturation = rescale) with `extra` (n:
-// torques that scale with the command, e.g. the whole-arm repulsion) added to the force part:
-// writes `tau` = τ_fixed + α (τ_force + τ_null + extra) within the effort limits and data.scale,
-// data.rescaled, data.bias_saturated. Allocates nothing.
-void chainRescaleTorque(ChainImpedanceData& data, const ChainVec& extra, ChainVec& tau);
+// Every term of chainImpedanceTorque (and, with saturation = rescale, τ_force and τ_fixed) with
+// data.tau their plain sum, neither clipped nor rescaled (data.clipped, data.rescaled false,
+// data.scale 1): for a caller that adds torques of its own and saturates the total once (the
+// chain simulation: chainRescaleTorque, or the actuators' clip). Allocates nothing.
+void chainImpedanceTerms(const Chain& model, const ChainImpedanceParams& params,
+                         ChainImpedanceData& data, const ChainVec& q, const ChainVec& qd,
+                         const ChainTarget& target);
+
+// Cartesian Rescaling of the last chainImpedanceTerms (or chainImpedanceTorque) of `model`
+// (saturation = rescale) with `extra` (n: torques that scale with the command, e.g. the
+// whole-arm repulsion) added to the force part: writes `tau` = τ_fixed + α (τ_force + τ_null +
+// extra) within the model's effort limits and data.scale, data.rescaled, data.bias_saturated.
+// Allocates nothing.
+void chainRescaleTorque(const Chain& model, ChainImpedanceData& data, const ChainVec& extra,
+                        ChainVec& tau);
 
 }  // namespace impnav

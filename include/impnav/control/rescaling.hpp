@@ -37,32 +37,39 @@ struct BasicRescaleResult {
 template <int N>
 using RescaleResult = BasicRescaleResult<Vec<N>>;
 
-// τ0 (bias part), a (force part) and τmax (limits, > 0, may be infinite) of one size.
-template <class V>
-BasicRescaleResult<V> rescaleTorque(const V& tau0, const V& a, const V& tau_max) {
+// τ0 (bias part) and a (force part) of one size; tau_max(i) the limit of joint i (> 0, may be
+// infinite): a vector of the limits (an Eigen vector's operator()), or a function of the index
+// that reads them where the model keeps them (a chain arm's joints, chain_impedance.cpp).
+template <class V, class Limit>
+BasicRescaleResult<V> rescaleTorque(const V& tau0, const V& a, const Limit& tau_max) {
   BasicRescaleResult<V> r;
   double alpha = 1.0;
   for (Eigen::Index i = 0; i < tau0.size(); ++i) {
-    if (std::abs(tau0[i]) > tau_max[i]) {
+    const double lim = tau_max(i);
+    if (std::abs(tau0[i]) > lim) {
       r.bias_saturated = true;
       alpha = 0.0;
       continue;
     }
     const double t = tau0[i] + a[i];
-    if (std::abs(t) <= tau_max[i]) continue;
-    const double bound = a[i] > 0.0 ? (tau_max[i] - tau0[i]) / a[i] : (-tau_max[i] - tau0[i]) / a[i];
+    if (std::abs(t) <= lim) continue;
+    const double bound = a[i] > 0.0 ? (lim - tau0[i]) / a[i] : (-lim - tau0[i]) / a[i];
     alpha = std::min(alpha, std::clamp(bound, 0.0, 1.0));
   }
   r.scale = alpha;
   r.rescaled = alpha < 1.0;
-  r.tau = (tau0 + alpha * a).cwiseMax(-tau_max).cwiseMin(tau_max);
+  r.tau = tau0 + alpha * a;
+  for (Eigen::Index i = 0; i < tau0.size(); ++i) {
+    const double lim = tau_max(i);
+    r.tau[i] = std::min(std::max(r.tau[i], -lim), lim);
+  }
   return r;
 }
 
 // The thesis arms' form (rescaleTorque<N>(...)): the same function on Vec<N>.
 template <int N>
 RescaleResult<N> rescaleTorque(const Vec<N>& tau0, const Vec<N>& a, const Vec<N>& tau_max) {
-  return rescaleTorque<Vec<N>>(tau0, a, tau_max);
+  return rescaleTorque<Vec<N>, Vec<N>>(tau0, a, tau_max);
 }
 
 }  // namespace impnav
