@@ -48,6 +48,23 @@ Chain pandaWithOneShape(const char* link, int which = 0) {
   return arm;
 }
 
+// The Panda with one collision shape (pandaWithOneShape) at the ready posture, with its
+// repulsion model for one obstacle and the kinematics and factored M there (kinematicsAt).
+struct OneShapePanda {
+  Chain arm;
+  ChainVec q = pandaReady();
+  ArmRepulsionModel model;
+  ArmRepulsionData d;
+  ChainData kin;
+  explicit OneShapePanda(const char* link)
+      : arm(pandaWithOneShape(link)),
+        model(makeArmRepulsionModel(arm, 1)),
+        d(makeArmRepulsionData(arm, model)),
+        kin(makeChainData(arm)) {
+    kinematicsAt(arm, kin, q);
+  }
+};
+
 // Signed distance of shape i of `arm` posed at q to an obstacle.
 double distanceAt(const Chain& arm, const ChainVec& q, int i, const geometry::Shape& obstacle) {
   ChainData kin = makeChainData(arm);
@@ -74,6 +91,18 @@ MovingShape sphereNear(const Chain& arm, const ChainVec& q, int i, const Vec3& d
     (r < gap ? lo : hi) = mid;
   }
   return {geometry::Sphere{c + hi * dir, rad}, Vec3::Zero()};
+}
+
+// Obstacle k of a mixed set, of kind k % 5 about the point c: a sphere (r = 5 cm, moving at
+// 0.1 m/s along x), a box, a capsule, a cylinder, or (kind 4) the floor z = floor_z.
+MovingShape obstacleOfKind(int k, const Vec3& c, double floor_z) {
+  switch (k % 5) {
+    case 0: return {geometry::Sphere{c, 0.05}, Vec3(0.1, 0, 0)};
+    case 1: return {geometry::Box{c, Vec3(0.1, 0.2, 0.05), Mat3::Identity()}, Vec3::Zero()};
+    case 2: return {geometry::Capsule{c, c + Vec3(0, 0.2, 0), 0.03}, Vec3::Zero()};
+    case 3: return {geometry::Cylinder{c, Vec3::UnitZ(), 0.2, 0.04}, Vec3::Zero()};
+    default: return {geometry::HalfSpace{Vec3(0, 0, floor_z), Vec3::UnitZ()}, Vec3::Zero()};
+  }
 }
 
 ArmRepulsionParams obstaclesOnly(double gain, double range, double damping) {
@@ -174,12 +203,8 @@ TEST(ArmRepulsion, FieldIsMinusMassTimesTheGradientOfThePotential) {
 }
 
 TEST(ArmRepulsion, DampingActsOnTheApproachSpeedRelativeToAMovingObstacle) {
-  const Chain arm = pandaWithOneShape("panda_link5");
-  const ChainVec q = pandaReady();
-  ArmRepulsionModel model = makeArmRepulsionModel(arm, 1);
-  ArmRepulsionData d = makeArmRepulsionData(arm, model);
-  ChainData kin = makeChainData(arm);
-  kinematicsAt(arm, kin, q);
+  OneShapePanda fixture("panda_link5");
+  auto& [arm, q, model, d, kin] = fixture;
   const double Ko = 2000.0, R = 0.06, Bo = 15.0;
   std::vector<MovingShape> obs{sphereNear(arm, q, 0, Vec3(0.3, 1.0, 0.2).normalized(), 0.03)};
   const ArmRepulsionParams p = obstaclesOnly(Ko, R, Bo);
@@ -229,12 +254,8 @@ TEST(ArmRepulsion, FadedMassIsContinuousAtTheThresholdAndVanishesWhereThePointCa
   // On the arm: a sphere beside the Panda's shoulder ball (link2, which joints 1 and 2 only turn
   // about its centre): a = gᵀ M⁻¹ g, from the point Jacobian and M directly, is below ε; the
   // contact's mass is a/ε² with the option and 1/(a + λ²) without, and τ = g m f either way.
-  const Chain arm = pandaWithOneShape("panda_link2");
-  const ChainVec q = pandaReady();
-  ArmRepulsionModel model = makeArmRepulsionModel(arm, 1);
-  ArmRepulsionData d = makeArmRepulsionData(arm, model);
-  ChainData kin = makeChainData(arm);
-  kinematicsAt(arm, kin, q);
+  OneShapePanda fixture("panda_link2");
+  auto& [arm, q, model, d, kin] = fixture;
   const std::vector<MovingShape> obs{sphereNear(arm, q, 0, Vec3(1.0, 0.2, 0.1).normalized(), 0.02)};
   ArmRepulsionParams p = obstaclesOnly(3000.0, 0.05, 10.0);
   for (bool fade : {false, true}) {
@@ -257,12 +278,8 @@ TEST(ArmRepulsion, FadedMassIsContinuousAtTheThresholdAndVanishesWhereThePointCa
 }
 
 TEST(ArmRepulsion, InsideAnObstacleTheFieldSaturatesAndStillSeparates) {
-  const Chain arm = pandaWithOneShape("panda_link5");
-  const ChainVec q = pandaReady();
-  ArmRepulsionModel model = makeArmRepulsionModel(arm, 1);
-  ArmRepulsionData d = makeArmRepulsionData(arm, model);
-  ChainData kin = makeChainData(arm);
-  kinematicsAt(arm, kin, q);
+  OneShapePanda fixture("panda_link5");
+  auto& [arm, q, model, d, kin] = fixture;
   const std::vector<MovingShape> obs{sphereNear(arm, q, 0, Vec3::UnitY(), -0.01)};
   armRepulsionTorque(arm, model, obstaclesOnly(1000.0, 0.05, 0.0), d, kin, ChainVec::Zero(7), obs,
                      0.0);
@@ -390,13 +407,8 @@ TEST(ArmRepulsion, ClearanceIsTheMinimumOverEveryPair) {
     std::vector<MovingShape> obs;
     for (int k = 0; k < 6; ++k) {
       const Vec3 c(0.5 * u(rng), 0.5 * u(rng), 0.5 + 0.4 * u(rng));
-      switch (k % 5) {
-        case 0: obs.push_back({geometry::Sphere{c, 0.05}, Vec3(0.1, 0, 0)}); break;
-        case 1: obs.push_back({geometry::Box{c, Vec3(0.1, 0.2, 0.05), Mat3::Identity()}, Vec3::Zero()}); break;
-        case 2: obs.push_back({geometry::Capsule{c, c + Vec3(0, 0.2, 0), 0.03}, Vec3::Zero()}); break;
-        case 3: obs.push_back({geometry::Cylinder{c, Vec3::UnitZ(), 0.2, 0.04}, Vec3::Zero()}); break;
-        default: obs.push_back({geometry::HalfSpace{Vec3(0, 0, -0.3 + 0.2 * u(rng)), Vec3::UnitZ()}, Vec3::Zero()});
-      }
+      const double floor_z = k % 5 == 4 ? -0.3 + 0.2 * u(rng) : 0.0;
+      obs.push_back(obstacleOfKind(k, c, floor_z));
     }
     poseArm(arm, model, d, kin);
     armClearance(model, d, obs, 0.2);
@@ -448,13 +460,7 @@ TEST(ArmRepulsion, AllocatesNothing) {
   std::vector<MovingShape> obs;
   for (int k = 0; k < 12; ++k) {
     const Vec3 c = kin.p[static_cast<std::size_t>(k % 7)] + Vec3(0.05, 0.1, 0.0) * (k % 3);
-    switch (k % 5) {
-      case 0: obs.push_back({geometry::Sphere{c, 0.05}, Vec3(0.1, 0, 0)}); break;
-      case 1: obs.push_back({geometry::Box{c, Vec3(0.1, 0.2, 0.05), Mat3::Identity()}, Vec3::Zero()}); break;
-      case 2: obs.push_back({geometry::Capsule{c, c + Vec3(0, 0.2, 0), 0.03}, Vec3::Zero()}); break;
-      case 3: obs.push_back({geometry::Cylinder{c, Vec3::UnitZ(), 0.2, 0.04}, Vec3::Zero()}); break;
-      default: obs.push_back({geometry::HalfSpace{Vec3(0, 0, 0.05), Vec3::UnitZ()}, Vec3::Zero()});
-    }
+    obs.push_back(obstacleOfKind(k, c, 0.05));
   }
   ArmRepulsionParams p;
   p.obstacles = {true, 5000.0, 0.1, 10.0};
