@@ -19,17 +19,14 @@
 #include "impnav/model/chain_loader.hpp"
 #include "impnav/model/chain_shapes.hpp"
 #include "support/alloc_counter.hpp"
+#include "support/chain_states.hpp"
 
 namespace impnav {
 namespace {
 
 using geometry::MovingShape;
 
-ChainVec pandaReady() {
-  ChainVec q(7);
-  q << 0.1, -0.785, 0.2, -2.356, 0.3, 1.571, 0.785;
-  return q;
-}
+using testsupport::pandaReady;
 
 // Kinematics and the factored mass matrix at q, as chainImpedanceTorque leaves them.
 void kinematicsAt(const Chain& arm, ChainData& kin, const ChainVec& q) {

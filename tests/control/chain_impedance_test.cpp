@@ -21,15 +21,12 @@
 #include "impnav/model/chain_kinematics.hpp"
 #include "impnav/model/chain_loader.hpp"
 #include "support/alloc_counter.hpp"
+#include "support/chain_states.hpp"
 
 namespace impnav {
 namespace {
 
-ChainVec pandaReady() {
-  ChainVec q(7);
-  q << 0.1, -0.785, 0.2, -2.356, 0.3, 1.571, 0.785;
-  return q;
-}
+using testsupport::pandaReady;
 
 TEST(ChainImpedance, ToolAccelerationIsTheCommandAndTheNullSpaceLeavesItAlone) {
   const Chain arm = loadBundledArm("panda");
@@ -43,11 +40,8 @@ TEST(ChainImpedance, ToolAccelerationIsTheCommandAndTheNullSpaceLeavesItAlone) {
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int s = 0; s < 20; ++s) {
-    ChainVec q = pandaReady(), qd(7);
-    for (int i = 0; i < 7; ++i) {
-      q[i] += 0.4 * u(rng);
-      qd[i] = u(rng);
-    }
+    ChainVec q, qd;
+    testsupport::stateNear(pandaReady(), 0.4, 1.0, rng, q, qd);
     ChainTarget target;
     target.position = Vec3(0.4 + 0.1 * u(rng), 0.1 * u(rng), 0.5 + 0.1 * u(rng));
     target.velocity = Vec3(u(rng), u(rng), u(rng)) * 0.1;
@@ -263,11 +257,8 @@ void expectRescalingKeepsTheDirection(const Chain& arm, const ChainVec& q0, bool
   double worst_rescaled = 0.0;
   std::vector<double> clip_angles;
   for (int s = 0; s < 60; ++s) {
-    ChainVec q = q0, qd(n);
-    for (int i = 0; i < n; ++i) {
-      q[i] += 0.3 * u(rng);
-      qd[i] = 0.5 * u(rng);
-    }
+    ChainVec q, qd;
+    testsupport::stateNear(q0, 0.3, 0.5, rng, q, qd);
     chainKinematics(arm, k, q);
     ChainTarget target;
     target.position = k.tool_p + 0.2 * Vec3(u(rng), u(rng), u(rng)).normalized();
@@ -400,11 +391,8 @@ TEST(ChainImpedance, TheTermsAndOneRescalingAreTheRescaledTorque) {
   for (int s = 0; s < 40; ++s) {
     const Chain weak = weakPanda(s < 20 ? 0.3 : 0.1);  // 0.1: gravity alone breaks a limit
     ChainImpedanceData whole = makeChainImpedanceData(weak), terms = makeChainImpedanceData(weak);
-    ChainVec q = pandaReady(), qd(7);
-    for (int i = 0; i < 7; ++i) {
-      q[i] += 0.6 * u(rng);
-      qd[i] = u(rng);
-    }
+    ChainVec q, qd;
+    testsupport::stateNear(pandaReady(), 0.6, 1.0, rng, q, qd);
     ChainTarget t;
     t.position = Vec3(0.4 + 0.2 * u(rng), 0.2 * u(rng), 0.4 + 0.2 * u(rng));
     if (s % 2)

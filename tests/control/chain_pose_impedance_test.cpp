@@ -22,15 +22,12 @@
 #include "impnav/model/chain_kinematics.hpp"
 #include "impnav/model/chain_loader.hpp"
 #include "support/alloc_counter.hpp"
+#include "support/chain_states.hpp"
 
 namespace impnav {
 namespace {
 
-ChainVec pandaReady() {
-  ChainVec q(7);
-  q << 0.1, -0.785, 0.2, -2.356, 0.3, 1.571, 0.785;
-  return q;
-}
+using testsupport::pandaReady;
 
 ChainVec ur5eHome() {
   ChainVec q(6);
@@ -204,11 +201,8 @@ TEST(ChainPoseImpedance, PandaToolAccelerationIsTheCommandAndTheProjectorIsConsi
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int s = 0; s < 10; ++s) {
-    ChainVec q = pandaReady(), qd(7);
-    for (int i = 0; i < 7; ++i) {
-      q[i] += 0.4 * u(rng);
-      qd[i] = u(rng);
-    }
+    ChainVec q, qd;
+    testsupport::stateNear(pandaReady(), 0.4, 1.0, rng, q, qd);
     ChainTarget target;
     target.position = Vec3(0.4 + 0.1 * u(rng), 0.1 * u(rng), 0.5 + 0.1 * u(rng));
     target.orientation = ChainOrientationTarget{rotationFromRpy(Vec3(3.0 * u(rng), u(rng), 3.0 * u(rng))),
