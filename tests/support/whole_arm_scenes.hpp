@@ -462,6 +462,7 @@ struct ArmScenarioOutcome {
   double recorded_min_self_clearance = 0.0; // (min_self_clearance) [m]
   double max_clearance_gap = 0.0;   // max |recorded clearance − FCL's| over the rows apart [m]
   std::string recorded_closest_link;        // at the smallest recorded clearance
+  double fastest = 0.0;             // max |q̇| over the recorded rows [rad/s]
   int status = 0;
   bool trap_detected = false;       // the run's summary: a trap was detected (arm_navigation.hpp)
   double navigation_time = 0.0;     // ... and the time spent in escape episodes [s]
@@ -486,6 +487,7 @@ inline ArmScenarioOutcome runArmScenario(const ChainScenario& sc) {
   double best = std::numeric_limits<double>::infinity();
   for (const ChainStepRecord& row : r.records) {
     if (!row.q.allFinite()) out.loop.finite = false;
+    out.fastest = std::max(out.fastest, row.qd.norm());
     const ArmStepClearance cl = checker.check(row.q, row.t);
     if (cl.obstacles < out.loop.min_clearance) {
       out.loop.min_clearance = cl.obstacles;
