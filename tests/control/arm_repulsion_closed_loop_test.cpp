@@ -99,16 +99,17 @@ TEST(WholeArmSceneCore, ThePandasFixedCoreIsTheBaseLink1AndTheShoulderBall) {
 }
 
 // The faded mass against the damped one (docs/whole-arm.md, "What fails, and why"): the first
-// crossing seed from 0 whose scene is avoidable and where, with the damped mass, a self pair goes
-// inside while with the faded mass (fade_singular) every link and self pair stays clear — FCL on
-// the recorded trajectories of both. The seed is found by that condition, not named: a scene is
-// the end of a long floating-point path (draws, inverse kinematics, the baseline's run) that gcc
-// and clang round differently, so the same seed makes different scenes in the two builds (gcc's:
-// seed 22, where the shoulder pair, link2 at ~1/λmax² = 1000 kg, whirls the arm and link6 sinks
-// into link2; clang's makes an unavoidable scene from seed 22, and none of its seeds 0-119 has the
-// case: there the test skips, saying so). Not chosen on, and asserted: that
-// the damped run keeps the obstacle off and is the whirl (joint speeds above 10 rad/s), and the
-// faded one is slower.
+// crossing seed from 0 whose scene is avoidable and where, with the damped mass, the arm whirls
+// (joint speeds above 10 rad/s) and a self pair goes inside while the obstacle is kept off — FCL
+// on the recorded trajectory. The scene is chosen on the damped run alone; the faded run is
+// only asserted on: every link and self pair clear, and slower. The seed is found by that
+// condition, not named: a scene is the end of a long floating-point path (draws, inverse
+// kinematics, the baseline's run) that gcc and clang round differently, so the same seed makes
+// different scenes in the two builds (gcc's: seed 22, where the shoulder pair, link2 at
+// ~1/λmax² = 1000 kg, whirls the arm and link6 sinks into link2; clang's makes an unavoidable
+// scene from seed 22, and among its seeds 0-49 the only avoidable one with a self pair inside is
+// seed 23, the slow squeeze at 3.4 rad/s, the same with either mass: there the test skips, saying
+// so).
 TEST(WholeArmSceneCrossing, TheFadedMassKeepsClearWhereTheDampedMassWhirlsTheArm) {
   const auto arm = std::make_shared<const Chain>(loadBundledArm("panda"));
   for (std::uint64_t seed = 0; seed < 50; ++seed) {  // the seeds of docs/whole-arm.md's rates
@@ -117,24 +118,25 @@ TEST(WholeArmSceneCrossing, TheFadedMassKeepsClearWhereTheDampedMassWhirlsTheArm
     ChainScenario s = testsupport::armSceneScenario(arm, sc, true);
     s.repulsion.fade_singular = false;
     const testsupport::ArmScenarioOutcome damped = testsupport::runArmScenario(s);
-    if (!(damped.loop.min_self_clearance < 0.0)) continue;
+    if (!(damped.loop.min_self_clearance < 0.0 && damped.loop.min_clearance > 0.0 &&
+          damped.fastest > 10.0))
+      continue;
     s.repulsion.fade_singular = true;
     const testsupport::ArmScenarioOutcome faded = testsupport::runArmScenario(s);
-    if (!(faded.loop.min_clearance > 0.0 && faded.loop.min_self_clearance > 0.0)) continue;
     for (const auto* o : {&damped, &faded}) {
       EXPECT_TRUE(o->loop.finite);
       std::printf("crossing seed %llu %s: clearance %.4f m, self %.4f m, fastest |qd| %.1f rad/s\n",
                   static_cast<unsigned long long>(seed), o == &faded ? "faded" : "damped",
                   o->loop.min_clearance, o->loop.min_self_clearance, o->fastest);
     }
-    EXPECT_GT(damped.loop.min_clearance, 0.0) << "seed " << seed << ": the obstacle is kept off";
-    EXPECT_GT(damped.fastest, 10.0) << "seed " << seed << ": the damped mass fails, not by a whirl";
+    EXPECT_GT(faded.loop.min_clearance, 0.0) << "seed " << seed;
+    EXPECT_GT(faded.loop.min_self_clearance, 0.0) << "seed " << seed << ": the faded mass lets a self pair in";
     EXPECT_LT(faded.fastest, damped.fastest);
     return;
   }
-  // None in this build's scenes (clang 14's, measured: none among seeds 0-119, docs/whole-arm.md).
-  GTEST_SKIP() << "no avoidable crossing scene among seeds 0-49 where the damped mass lets a self "
-                  "pair in and the faded mass keeps every pair clear";
+  // None in this build's scenes (clang 14's, measured, docs/whole-arm.md).
+  GTEST_SKIP() << "no avoidable crossing scene among seeds 0-49 where the damped mass whirls the "
+                  "arm (> 10 rad/s) and lets a self pair in";
 }
 
 INSTANTIATE_TEST_SUITE_P(Panda, WholeArmScene,
