@@ -309,31 +309,30 @@ void armNavigationStep(const Chain& chain, const ArmNavigationParams& p, ArmNavi
     s.tool_force = p.law.gain * dir - p.stiffness * std::max(0.0, gap - p.range) * v1;
     return;
   }
-  s.g.noalias() = s.J.transpose() * dir;
-  s.Minv_g = s.g;
-  kin.llt.solveInPlace(s.Minv_g);
+  // g = Jᵀ t at the held point whose Jacobian is s.J, and the decoupled mass along t: m g alone
+  // accelerates that point along t at 1 m/s².
+  auto directionMass = [&](const Vec3& t) {
+    s.g.noalias() = s.J.transpose() * t;
+    s.Minv_g = s.g;
+    kin.llt.solveInPlace(s.Minv_g);
+    return dampedDirectionMass(s.g.dot(s.Minv_g), p.singular_threshold, p.max_damping2);
+  };
+  const double mass = directionMass(dir);
+  s.held_bodies = 1;
   if (!p.every_held_link) {
     // The closest link's tangential force at its closest point, decoupled along its direction.
-    const double mass =
-        dampedDirectionMass(s.g.dot(s.Minv_g), p.singular_threshold, p.max_damping2);
     s.tau = (mass * p.law.gain) * s.g;
-    s.held_bodies = 1;
     return;
   }
   // Every held body's tangential force at its closest point, each decoupled along its own
   // tangent V1_b × N0 (the held body's is `dir`), each at the full gain.
-  s.tau = dampedDirectionMass(s.g.dot(s.Minv_g), p.singular_threshold, p.max_damping2) * s.g;
-  s.held_bodies = 1;
+  s.tau = mass * s.g;
   const int held_body = chain.shapes[static_cast<std::size_t>(held)].body;
   for (int b = 0; b < chain.dof; ++b) {
     const auto bi = static_cast<std::size_t>(b);
     if (b == held_body || !(s.body_distance[bi] < p.range)) continue;
-    const Vec3 t = navigationDirection<3>(Vec3(-s.body_normal[bi]), nav);
     chainPointJacobian(chain, kin, b, s.body_point[bi], s.J);
-    s.g.noalias() = s.J.transpose() * t;
-    s.Minv_g = s.g;
-    kin.llt.solveInPlace(s.Minv_g);
-    s.tau += dampedDirectionMass(s.g.dot(s.Minv_g), p.singular_threshold, p.max_damping2) * s.g;
+    s.tau += directionMass(navigationDirection<3>(Vec3(-s.body_normal[bi]), nav)) * s.g;
     ++s.held_bodies;
   }
   s.tau *= p.law.gain;

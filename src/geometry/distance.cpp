@@ -337,6 +337,15 @@ bool segmentCylinderApart(const Vec3& p0, const Vec3& p1, const Cylinder& cyl, D
   return accept(t, at(t));
 }
 
+// The contact across a face plane of A with outward normal n: B's support point s at `gap`
+// beyond it, A's point the foot of s on the plane.
+void faceContact(const Vec3& s, double gap, const Vec3& n, DistanceResult& r) {
+  r.distance = gap;
+  r.point_b = s;
+  r.point_a = s - gap * n;
+  r.normal = n;
+}
+
 // A cylinder's cap planes (as A) against a convex core B: the cylinder lies in the slab
 // {|axis · (x − c)| <= h/2}, so its distance to B is at least σ axis · (s − c) − h/2 for s = B's
 // support point along −σ axis (σ = ±1), and equal to it when s projects onto the cap's disk (the
@@ -352,10 +361,7 @@ bool capFaceApart(const Cylinder& cyl, const Core& other, DistanceResult& r) {
     const double gap = z - hh;
     if (!(gap > 0.0)) continue;
     if ((rel - z * n).squaredNorm() > cyl.radius * cyl.radius) return false;
-    r.distance = gap;
-    r.point_b = s;
-    r.point_a = s - gap * n;
-    r.normal = n;
+    faceContact(s, gap, n, r);
     return true;
   }
   return false;
@@ -375,10 +381,7 @@ bool boxFaceApart(const Box& box, const Core& other, DistanceResult& r) {
       if (!(gap > 0.0)) continue;
       const int j = (i + 1) % 3, k = (i + 2) % 3;
       if (std::abs(q[j]) > h[j] || std::abs(q[k]) > h[k]) continue;
-      r.distance = gap;
-      r.point_b = s;
-      r.point_a = s - gap * n;
-      r.normal = n;
+      faceContact(s, gap, n, r);
       return true;
     }
   return false;

@@ -98,9 +98,21 @@ Judged runAndJudge(const ChainScenario& s, bool self_pairs = false) {
   return j;
 }
 
-// The joint stops simulate() applies after each step (sim/chain_simulate.cpp), for the loops
-// stepped by hand here.
-void stops(const Chain& chain, ChainLoop& l) { applyJointStops(chain, l.plant, l.q, l.qd); }
+// Step k of a loop stepped by hand, as simulate() steps it (sim/chain_simulate.cpp): the
+// control, the plant, the joint stops.
+void step(const ChainScenario& s, ChainLoop& loop, ChainStepRecord& rec, long k) {
+  chainControl(s, loop, static_cast<double>(k) * s.dt, rec);
+  chainAdvance(s, loop);
+  applyJointStops(*s.chain, loop.plant, loop.q, loop.qd);
+}
+
+// The heap allocations of the 200 steps from step k.
+std::size_t allocationsOf200Steps(const ChainScenario& s, ChainLoop& loop, ChainStepRecord& rec,
+                                  long k) {
+  return testsupport::countAllocations([&] {
+    for (const long k0 = k; k < k0 + 200; ++k) step(s, loop, rec, k);
+  });
+}
 
 // A bin (three walls 2 cm thick, 20 cm high) open toward the start, its back wall across the
 // line start → target: a concave trap (a box face or edge alone is not one for this arm: the
@@ -167,7 +179,7 @@ TEST(ChainNavigation, AnArmHeldByItsElbowIsTrappedAndEscapes) {
       EXPECT_GT((rec.x - target).norm(), 0.1);
     }
     chainAdvance(s, loop);
-    stops(*s.chain, loop);
+    applyJointStops(*s.chain, loop.plant, loop.q, loop.qd);
   }
   EXPECT_TRUE(trapped);
   EXPECT_EQ(kind, ArmTrap::link);
@@ -253,29 +265,13 @@ TEST(ChainNavigation, APandaEscapeWithAJointOnItsStopTouchesNothing) {
   ASSERT_NE(box, nullptr);
   if ((box->center - Vec3(0.37526205126590018, -0.28103563831984024, 0.44746290850379278)).norm() > 1e-9)
     GTEST_SKIP() << "this build draws another scene from box seed 24";
-  const ChainScenario s = bench::withEscape(scene.scenario, true);
-  const ChainSimResult run = simulate(s);
-  EXPECT_EQ(run.metrics.status, 0);
-  EXPECT_GT(run.metrics.joint_stop_steps, 0);
   // the checker with the controller's self pairs (as impnav_trap_escape_rates judges them)
-  const std::vector<geometry::MovingShape> obstacles = movingShapes(s.obstacles);
-  const ArmRepulsionModel model = makeArmRepulsionModel(
-      *s.chain, obstacles.size(), std::span<const ChainVec>(&s.home, 1), selfPairNear(s));
-  testsupport::FclArmChecker checker(*s.chain, obstacles);
-  std::vector<std::pair<int, int>> pairs;
-  for (const ShapePair& p : model.self_pairs) pairs.emplace_back(p.a, p.b);
-  checker.setSelfPairs(pairs);
-  double fcl_min = 1e9, fcl_self = 1e9;
-  int navigation_rows = 0;
-  for (const ChainStepRecord& r : run.records) {
-    const testsupport::ArmStepClearance c = checker.check(r.q, r.t);
-    fcl_min = std::min(fcl_min, c.obstacles);
-    fcl_self = std::min(fcl_self, c.self);
-    navigation_rows += r.mode == ControlMode::navigation;
-  }
-  EXPECT_GT(navigation_rows, 0);
-  EXPECT_GT(fcl_min, 0.0);
-  EXPECT_GT(fcl_self, 0.0);
+  const Judged j = runAndJudge(bench::withEscape(scene.scenario, true), true);
+  EXPECT_EQ(j.run.metrics.status, 0);
+  EXPECT_GT(j.run.metrics.joint_stop_steps, 0);
+  EXPECT_GT(j.navigation_rows, 0);
+  EXPECT_GT(j.fcl_min, 0.0);
+  EXPECT_GT(j.fcl_self, 0.0);
 }
 
 // An arm held at several links at once: the trap family `bar` (bench/trap_families.hpp) on the
@@ -299,24 +295,14 @@ TEST(ChainNavigation, AnArmHeldAtSeveralLinksEscapesWithATangentForEach) {
   int most_held = 0;
   long k = 0;
   for (; static_cast<double>(k) * s.dt < s.duration && most_held < 2; ++k) {
-    chainControl(s, loop, static_cast<double>(k) * s.dt, rec);
+    step(s, loop, rec, k);  // the plant's step leaves the navigation state as the control set it
     if (loop.navigation.nav.mode == ControlMode::navigation) {
       EXPECT_EQ(loop.navigation.kind, ArmTrap::link);
       most_held = std::max(most_held, loop.navigation.held_bodies);
     }
-    chainAdvance(s, loop);
-    stops(*s.chain, loop);
   }
   ASSERT_GE(most_held, 2);
-  const long k0 = k;
-  const std::size_t n = testsupport::countAllocations([&] {
-    for (; k < k0 + 200; ++k) {
-      chainControl(s, loop, static_cast<double>(k) * s.dt, rec);
-      chainAdvance(s, loop);
-      stops(*s.chain, loop);
-    }
-  });
-  EXPECT_EQ(n, 0u);
+  EXPECT_EQ(allocationsOf200Steps(s, loop, rec, k), 0u);
 
   const Judged esc = runAndJudge(s, true);
   EXPECT_TRUE(esc.run.metrics.trap_detected);
@@ -338,22 +324,11 @@ TEST(ChainNavigation, StepsInNavigationAllocateNothing) {
     long k = 0;
     for (; static_cast<double>(k) * s.dt < s.duration &&
            loop.navigation.nav.mode != ControlMode::navigation;
-         ++k) {
-      chainControl(s, loop, static_cast<double>(k) * s.dt, rec);
-      chainAdvance(s, loop);
-      stops(*s.chain, loop);
-    }
+         ++k)
+      step(s, loop, rec, k);
     ASSERT_EQ(loop.navigation.nav.mode, ControlMode::navigation);
     EXPECT_EQ(loop.navigation.kind, scene == 0 ? ArmTrap::tool : ArmTrap::link);
-    const long k0 = k;
-    const std::size_t n = testsupport::countAllocations([&] {
-      for (; k < k0 + 200; ++k) {
-        chainControl(s, loop, static_cast<double>(k) * s.dt, rec);
-        chainAdvance(s, loop);
-        stops(*s.chain, loop);
-      }
-    });
-    EXPECT_EQ(n, 0u);
+    EXPECT_EQ(allocationsOf200Steps(s, loop, rec, k), 0u);
     EXPECT_EQ(rec.mode, ControlMode::navigation);
   }
 }
