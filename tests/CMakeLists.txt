@@ -46,6 +46,12 @@ add_executable(impnav_trap_escape_trace EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_
 target_include_directories(impnav_trap_escape_trace PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(impnav_trap_escape_trace PRIVATE impnav impnav_warnings impnav_build_flags)
 
+# Why the escape fails, per scene of a family: the episodes' events and a cause of each failure
+# (docs/trap-escape.md, "Why the Panda fails"); built only when asked for.
+add_executable(impnav_trap_escape_diagnose EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/tools/trap_escape_diagnose.cpp)
+target_include_directories(impnav_trap_escape_diagnose PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(impnav_trap_escape_diagnose PRIVATE impnav impnav_warnings impnav_build_flags)
+
 # An outside project finds the installed impnav with find_package(impnav).
 add_test(NAME find_package_consumer
   COMMAND ${CMAKE_COMMAND}

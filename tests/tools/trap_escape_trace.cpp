@@ -1,8 +1,8 @@
 // One trap-family scene (bench/trap_families.hpp) with the escape on, step by step through the
 // scenario path (chainControl / chainAdvance, as simulate() runs it): every `every`-th step in
 // [T0, T1] the mode and episode kind, the closest link and its clearance, the navigation's force
-// (a tool episode: |F_s| [m/s^2]; a link episode: the held link's direction mass m [kg] and
-// |τ_nav| [N m]), the task inertia Λ's largest eigenvalue [kg] and the damping λ², the commanded
+// (a tool episode: |F_s| [m/s^2]; a link episode: the held point's speed |J_p q̇| [m/s],
+// the held link's direction mass m [kg] and |τ_nav| [N m]), the task inertia Λ's largest eigenvalue [kg] and the damping λ², the commanded
 // torque against the effort limits (largest |τ_i|/limit_i), the joint speed |q̇| [rad/s] and the
 // largest |q̇_i|/velocity_limit_i, and the arm's kinetic energy ½ q̇ᵀ M q̇ [J].
 // docs/trap-escape.md ("Collisions") reads the flailing seeds with it.
@@ -121,8 +121,9 @@ int main(int argc, char** argv) {
         std::printf(" |Fs| %.2f", nv.tool_force.norm());
       if (navigating && nv.kind == ArmTrap::link) {
         const double a = nv.g.dot(nv.Minv_g);
-        std::printf(" held %s a %.2e m %.1f |tau_nav| %.1f",
-                    chain.shapes[static_cast<std::size_t>(std::max(0, nv.shape))].link.c_str(), a,
+        std::printf(" held %s |v_p| %.3f a %.2e m %.1f |tau_nav| %.1f",
+                    chain.shapes[static_cast<std::size_t>(std::max(0, nv.shape))].link.c_str(),
+                    (nv.J * l.qd).norm(), a,
                     a > 0.0 ? nv.tau.norm() / (l.nav_params.law.gain * nv.g.norm()) : 0.0,
                     nv.tau.norm());
       }
