@@ -107,13 +107,6 @@ void addPointJacobianTransposed(const Chain& chain, const ChainData& kin, int bo
   }
 }
 
-// The bounding spheres alone (no capsule stage): for two link capsules the capsule stage would be
-// the exact distance that follows it.
-bool spheresMayBeWithin(const geometry::Bound& a, const geometry::Bound& b, double range) {
-  const double reach = range + a.radius + b.radius;
-  return reach >= 0.0 && (a.center - b.center).squaredNorm() <= reach * reach;
-}
-
 double fieldForce(const RepulsionParams& p, double r, double rdot) {
   const double gap = std::max(r, 0.0) - p.range;
   return p.gain * gap * gap + p.damping * std::max(0.0, -rdot);
@@ -256,7 +249,8 @@ void armRepulsionTorque(const Chain& chain, const ArmRepulsionModel& model,
       const auto ia = static_cast<std::size_t>(sp.a), ib = static_cast<std::size_t>(sp.b);
       const bool capsules = std::holds_alternative<geometry::Capsule>(d.posed[ia]) &&
                             std::holds_alternative<geometry::Capsule>(d.posed[ib]);
-      if (capsules ? !spheresMayBeWithin(d.link_bounds[ia], d.link_bounds[ib], range)
+      // two capsules: the bounding spheres alone (their capsule stage would be the exact distance)
+      if (capsules ? !geometry::spheresMayBeWithin(d.link_bounds[ia], d.link_bounds[ib], range)
                    : !geometry::mayBeWithin(d.link_bounds[ia], d.link_bounds[ib], range))
         continue;
       const auto res = geometry::signedDistance(d.posed[ia], d.posed[ib]);

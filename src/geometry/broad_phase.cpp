@@ -25,7 +25,10 @@ Bound boundOf(const Shape& s) {
       for (int i = 1; i < 3; ++i)
         if (v.size[i] > v.size[k]) k = i;
       b.half = (0.5 * v.size[k]) * v.rotation.col(k);
-      b.core_radius = 0.5 * std::hypot(v.size[(k + 1) % 3], v.size[(k + 2) % 3]);
+      // sqrt of the sum of squares, not std::hypot (no overflow at these sizes, and several
+      // times cheaper: obstacles' bounds are made at every step)
+      const double u = v.size[(k + 1) % 3], w = v.size[(k + 2) % 3];
+      b.core_radius = 0.5 * std::sqrt(u * u + w * w);
       b.segment = true;
       break;
     }
@@ -41,7 +44,7 @@ Bound boundOf(const Shape& s) {
     case ShapeKind::cylinder: {
       const auto& v = std::get<Cylinder>(s);
       b.center = v.center;
-      b.radius = std::hypot(v.radius, 0.5 * v.height);
+      b.radius = std::sqrt(v.radius * v.radius + 0.25 * v.height * v.height);
       b.half = (0.5 * v.height) * v.axis;
       b.core_radius = v.radius;
       b.segment = true;

@@ -74,23 +74,23 @@ Vec3 perpendicular(const Vec3& d) {
 
 // Two closest core points pa, pb at distance |pb − pa|; radii ra, rb; fallback normal when the
 // cores meet.
-DistanceResult inflate(const Vec3& pa, const Vec3& pb, double ra, double rb, const Vec3& fallback) {
-  DistanceResult r;
+// Written into r in place, as addMargins: a result copied between functions costs more here
+// than the arithmetic (its fields are read back wider than they were written).
+void inflate(const Vec3& pa, const Vec3& pb, double ra, double rb, const Vec3& fallback,
+             DistanceResult& r) {
   const Vec3 d = pb - pa;
   const double dn = d.norm();
   r.normal = dn > 0.0 ? Vec3(d / dn) : fallback;
   r.distance = dn - ra - rb;
   r.point_a = pa + ra * r.normal;
   r.point_b = pb - rb * r.normal;
-  return r;
 }
 
-// Core distance result (signed, witnesses on the cores) plus margins.
-DistanceResult addMargins(DistanceResult r, double ra, double rb) {
+// A core distance result (signed, witnesses on the cores) plus margins, in place.
+void addMargins(DistanceResult& r, double ra, double rb) {
   r.distance -= ra + rb;
   r.point_a += ra * r.normal;
   r.point_b -= rb * r.normal;
-  return r;
 }
 
 // Point p (as A) against a box (as B).
@@ -393,7 +393,8 @@ bool boxFaceApart(const Box& box, const Core& other, DistanceResult& r) {
 // of the cylinder and the two are equal. Fills r (A = the cylinder) and returns true then.
 bool sideApart(const Cylinder& cyl, const DistanceResult& core, DistanceResult& r) {
   if (!(core.distance > cyl.radius) || std::abs(core.normal.dot(cyl.axis)) > 1e-12) return false;
-  r = addMargins(core, cyl.radius, 0.0);
+  r = core;
+  addMargins(r, cyl.radius, 0.0);
   return true;
 }
 
@@ -464,7 +465,7 @@ DistanceResult halfSpaces(const HalfSpace& a, const HalfSpace& b) {
 }
 
 // Pairs with A's kind <= B's kind (ShapeKind order), B not a half-space: the closed forms; false
-// (r untouched) where the pair needs GJK/EPA.
+// (r unspecified) where the pair needs GJK/EPA.
 bool orderedClosedForm(const Shape& a, const Shape& b, DistanceResult& r) {
   const ShapeKind ka = kindOf(a), kb = kindOf(b);
   if (ka == ShapeKind::sphere) {
@@ -472,7 +473,7 @@ bool orderedClosedForm(const Shape& a, const Shape& b, DistanceResult& r) {
     switch (kb) {
       case ShapeKind::sphere: {
         const Sphere& t = std::get<Sphere>(b);
-        r = inflate(s.center, t.center, s.radius, t.radius, Vec3::UnitX());
+        inflate(s.center, t.center, s.radius, t.radius, Vec3::UnitX(), r);
         return true;
       }
       case ShapeKind::capsule: {
@@ -480,15 +481,17 @@ bool orderedClosedForm(const Shape& a, const Shape& b, DistanceResult& r) {
         const Vec3 ab = c.b - c.a;
         const double den = ab.squaredNorm();
         const double t = den > 0.0 ? std::clamp((s.center - c.a).dot(ab) / den, 0.0, 1.0) : 0.0;
-        r = inflate(s.center, c.a + t * ab, s.radius, c.radius,
-                    den > 0.0 ? perpendicular(ab) : Vec3(Vec3::UnitX()));
+        inflate(s.center, c.a + t * ab, s.radius, c.radius,
+                den > 0.0 ? perpendicular(ab) : Vec3(Vec3::UnitX()), r);
         return true;
       }
       case ShapeKind::box:
-        r = addMargins(pointBox(s.center, std::get<Box>(b)), s.radius, 0.0);
+        r = pointBox(s.center, std::get<Box>(b));
+        addMargins(r, s.radius, 0.0);
         return true;
       case ShapeKind::cylinder:
-        r = addMargins(pointCylinder(s.center, std::get<Cylinder>(b)), s.radius, 0.0);
+        r = pointCylinder(s.center, std::get<Cylinder>(b));
+        addMargins(r, s.radius, 0.0);
         return true;
       default: break;
     }
@@ -502,21 +505,19 @@ bool orderedClosedForm(const Shape& a, const Shape& b, DistanceResult& r) {
     const Vec3 x = u.cross(w);
     const Vec3 fallback = x.norm() > 1e-12 * u.norm() * w.norm() ? Vec3(x.normalized())
                                                                  : perpendicular(u);
-    r = inflate(c.a + s * u, e.a + t * w, c.radius, e.radius, fallback);
+    inflate(c.a + s * u, e.a + t * w, c.radius, e.radius, fallback, r);
     return true;
   }
   if (ka == ShapeKind::capsule && kb == ShapeKind::box) {
     const Capsule& c = std::get<Capsule>(a);
-    DistanceResult core;
-    if (!segmentBoxApart(c.a, c.b, std::get<Box>(b), core)) return false;
-    r = addMargins(core, c.radius, 0.0);
+    if (!segmentBoxApart(c.a, c.b, std::get<Box>(b), r)) return false;
+    addMargins(r, c.radius, 0.0);
     return true;
   }
   if (ka == ShapeKind::capsule && kb == ShapeKind::cylinder) {
     const Capsule& c = std::get<Capsule>(a);
-    DistanceResult core;
-    if (!segmentCylinderApart(c.a, c.b, std::get<Cylinder>(b), core)) return false;
-    r = addMargins(core, c.radius, 0.0);
+    if (!segmentCylinderApart(c.a, c.b, std::get<Cylinder>(b), r)) return false;
+    addMargins(r, c.radius, 0.0);
     return true;
   }
   if (ka == ShapeKind::box && kb == ShapeKind::cylinder)
@@ -528,9 +529,12 @@ bool orderedClosedForm(const Shape& a, const Shape& b, DistanceResult& r) {
 
 DistanceResult ordered(const Shape& a, const Shape& b) {
   DistanceResult r;
-  if (orderedClosedForm(a, b, r)) return r;
-  const Core ca = detail::coreOf(a), cb = detail::coreOf(b);
-  return addMargins(detail::coreDistance(ca, cb), ca.margin, cb.margin);
+  if (!orderedClosedForm(a, b, r)) {
+    const Core ca = detail::coreOf(a), cb = detail::coreOf(b);
+    r = detail::coreDistance(ca, cb);
+    addMargins(r, ca.margin, cb.margin);
+  }
+  return r;
 }
 
 // The sort order for dispatch: sphere, capsule, box, cylinder (closed forms first).

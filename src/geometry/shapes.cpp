@@ -17,26 +17,31 @@ const char* shapeName(ShapeKind kind) {
   return "?";
 }
 
-Shape transformed(const Shape& s, const RigidTransform& x) {
-  struct Visitor {
-    const RigidTransform& x;
-    Shape operator()(const Sphere& v) const { return Sphere{x.apply(v.center), v.radius}; }
-    Shape operator()(const Box& v) const {
-      return Box{x.apply(v.center), v.size, x.rotation * v.rotation};
-    }
-    Shape operator()(const Capsule& v) const { return Capsule{x.apply(v.a), x.apply(v.b), v.radius}; }
-    Shape operator()(const Cylinder& v) const {
-      return Cylinder{x.apply(v.center), x.rotation * v.axis, v.height, v.radius};
-    }
-    Shape operator()(const HalfSpace& v) const {
-      return HalfSpace{x.apply(v.point), x.rotation * v.normal};
-    }
-  };
-  return std::visit(Visitor{x}, s);
-}
+namespace {
 
+// One shape moved rigidly: rotation then translation.
+struct Transform {
+  const RigidTransform& x;
+  Shape operator()(const Sphere& v) const { return Sphere{x.apply(v.center), v.radius}; }
+  Shape operator()(const Box& v) const {
+    return Box{x.apply(v.center), v.size, x.rotation * v.rotation};
+  }
+  Shape operator()(const Capsule& v) const { return Capsule{x.apply(v.a), x.apply(v.b), v.radius}; }
+  Shape operator()(const Cylinder& v) const {
+    return Cylinder{x.apply(v.center), x.rotation * v.axis, v.height, v.radius};
+  }
+  Shape operator()(const HalfSpace& v) const {
+    return HalfSpace{x.apply(v.point), x.rotation * v.normal};
+  }
+};
+
+}  // namespace
+
+Shape transformed(const Shape& s, const RigidTransform& x) { return std::visit(Transform{x}, s); }
+
+// Directly from the link shape's alternative (no intermediate Shape).
 Shape posed(const LinkShape& s, const RigidTransform& link_pose) {
-  return std::visit([&](const auto& v) { return transformed(Shape(v), link_pose); }, s);
+  return std::visit(Transform{link_pose}, s);
 }
 
 Shape translated(const Shape& s, const Vec3& d) {

@@ -64,17 +64,26 @@ double capsuleBoundDistance(const Bound& a, const Bound& b);
 // rounding can explain.
 inline constexpr double kBoundSlack = 1e-12;
 
+// The bounding spheres' stage: false only if the bounding spheres are farther apart than range
+// [m] (a half-space's bound never is). A squared norm and a comparison, no square root.
+inline bool spheresMayBeWithin(const Bound& a, const Bound& b, double range) {
+  if (a.half_space || b.half_space) return true;
+  const double reach = range + a.radius + b.radius;
+  return reach >= 0.0 && (a.center - b.center).squaredNorm() <= reach * reach;
+}
+
+// The stages after the spheres' (for a pair that passed spheresMayBeWithin): a half-space's
+// exact bound, then the capsule test when a bound is elongated (capsuleBoundDistance).
+inline bool capsulesMayBeWithin(const Bound& a, const Bound& b, double range) {
+  if ((a.half_space || b.half_space) && boundDistance(a, b) > range) return false;
+  return !(a.segment || b.segment) || capsuleBoundDistance(a, b) <= range + kBoundSlack;
+}
+
 // false only if the shapes in the bounds are certainly farther apart than range [m]. Costs a
 // squared norm and a comparison when the bounding spheres are apart (no square root); when they
 // overlap and a bound is elongated, also the capsule test (capsuleBoundDistance).
 inline bool mayBeWithin(const Bound& a, const Bound& b, double range) {
-  if (a.half_space || b.half_space) {
-    if (boundDistance(a, b) > range) return false;
-    return !(a.segment || b.segment) || capsuleBoundDistance(a, b) <= range + kBoundSlack;
-  }
-  const double reach = range + a.radius + b.radius;
-  if (!(reach >= 0.0 && (a.center - b.center).squaredNorm() <= reach * reach)) return false;
-  return !(a.segment || b.segment) || capsuleBoundDistance(a, b) <= range + kBoundSlack;
+  return spheresMayBeWithin(a, b, range) && capsulesMayBeWithin(a, b, range);
 }
 
 struct CandidatePair {
@@ -82,9 +91,9 @@ struct CandidatePair {
   int obstacle = -1;  // index into the obstacle bounds
 };
 
-// All pairs (link, obstacle) that may be within range, in link-major order. Writes the first
-// out.size() of them into out and returns how many there are (more than out.size(): the caller's
-// buffer was too small). Allocates nothing.
+// All pairs (link, obstacle) that may be within range (mayBeWithin), in link-major order. Writes
+// the first out.size() of them into out and returns how many there are (more than out.size():
+// the caller's buffer was too small). Allocates nothing.
 std::size_t candidatePairs(std::span<const Bound> links, std::span<const Bound> obstacles,
                            double range, std::span<CandidatePair> out);
 
