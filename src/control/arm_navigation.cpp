@@ -149,7 +149,8 @@ ArmNavigationState makeArmNavigationState(const Chain& chain, std::size_t max_ob
 void armNavigationStep(const Chain& chain, const ArmNavigationParams& p, ArmNavigationState& s,
                        const ChainData& kin, const ArmRepulsionData& arm,
                        std::size_t obstacle_count, const ChainVec& qd, const Vec3& x,
-                       const Vec3& xdot, const Vec3& xd, bool arm_limited, double dt) {
+                       const Vec3& xdot, const Vec3& xd, bool arm_limited, double dt,
+                       const JointLock* lock) {
   NavigationState<3>& nav = s.nav;
   s.trap_now = false;
   s.tool_force.setZero();
@@ -313,8 +314,9 @@ void armNavigationStep(const Chain& chain, const ArmNavigationParams& p, ArmNavi
   // accelerates that point along t at 1 m/s².
   auto directionMass = [&](const Vec3& t) {
     s.g.noalias() = s.J.transpose() * t;
+    if (anyLocked(lock)) removeLocked(*lock, s.g);  // the arm with its stopped joints held
     s.Minv_g = s.g;
-    kin.llt.solveInPlace(s.Minv_g);
+    lockedFactor(kin, lock).solveInPlace(s.Minv_g);
     return dampedDirectionMass(s.g.dot(s.Minv_g), p.singular_threshold, p.max_damping2);
   };
   const double mass = directionMass(dir);

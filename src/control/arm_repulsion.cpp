@@ -183,7 +183,7 @@ void poseObstacles(const ArmRepulsionModel& model, ArmRepulsionData& d,
 void armRepulsionTorque(const Chain& chain, const ArmRepulsionModel& model,
                         const ArmRepulsionParams& p, ArmRepulsionData& d, const ChainData& kin,
                         const ChainVec& qd, std::span<const geometry::MovingShape> obstacles,
-                        double t) {
+                        double t, const JointLock* lock) {
   poseArm(chain, model, d, kin);
   poseObstacles(model, d, obstacles, t);
   d.tau.setZero();
@@ -198,7 +198,8 @@ void armRepulsionTorque(const Chain& chain, const ArmRepulsionModel& model,
   LowerInverse linv;  // formed on the first pair in range
   // The torque of one pair with gradient d.g, distance r, distance rate rdot.
   auto apply = [&](const RepulsionParams& law, double r, double rdot, int last_body) {
-    if (!linv.valid) lowerInverse(kin.llt, chain.dof, linv);
+    if (anyLocked(lock)) removeLocked(*lock, d.g);  // the arm with its stopped joints held
+    if (!linv.valid) lowerInverse(lockedFactor(kin, lock), chain.dof, linv);
     const double a = inverseMassQuadratic(linv, d.g, std::min(last_body, chain.dof - 1));
     const double mass = p.fade_singular ? fadedDirectionMass(a, p.singular_threshold)
                                         : dampedDirectionMass(a, p.singular_threshold, p.max_damping2);

@@ -18,6 +18,7 @@ ChainImpedanceData makeChainImpedanceData(const Chain& model) {
   d.MinvJt = ChainTaskMatrix::Zero(n, 3);
   d.Jbar = ChainTaskMatrix::Zero(n, 3);
   d.P = ChainMat::Identity(n, n);
+  d.Jc = ChainJacobian::Zero(3, n);
   d.tau_task = ChainVec::Zero(n);
   d.tau_bias = ChainVec::Zero(n);
   d.tau_force = ChainVec::Zero(n);
@@ -33,13 +34,21 @@ ChainImpedanceData makeChainImpedanceData(const Chain& model) {
 namespace {
 
 // The 3-D task: Λ = (J M⁻¹ Jᵀ)⁻¹ damped near singularities, τ_task = Jᵀ Λ (F − J̇ q̇) (without
-// C q̇ + G), J̄ and the projector P.
-void threeDTask(const ChainImpedanceParams& p, ChainImpedanceData& d, int n) {
+// C q̇ + G), J̄ and the projector P. With joints locked: J_c (their columns zeroed) for J and M_c⁻¹
+// (joint_stops.hpp) for M⁻¹.
+void threeDTask(const ChainImpedanceParams& p, ChainImpedanceData& d, int n,
+                const JointLock* lock) {
   ChainData& m = d.model;
+  if (anyLocked(lock)) {
+    d.Jc = m.J;
+    auto Jt = d.Jc.transpose();
+    removeLocked(*lock, Jt);
+  }
+  const ChainJacobian& J = anyLocked(lock) ? d.Jc : m.J;
   // Λ = (J M⁻¹ Jᵀ)⁻¹, damped near singularities.
-  d.MinvJt = m.J.transpose();
-  m.llt.solveInPlace(d.MinvJt);
-  d.A = m.J * d.MinvJt;
+  d.MinvJt = J.transpose();
+  lockedFactor(m, lock).solveInPlace(d.MinvJt);
+  d.A = J * d.MinvJt;
   d.A = 0.5 * (d.A + d.A.transpose());
   Eigen::SelfAdjointEigenSolver<Mat3> eig;
   eig.computeDirect(d.A, Eigen::EigenvaluesOnly);
@@ -54,10 +63,10 @@ void threeDTask(const ChainImpedanceParams& p, ChainImpedanceData& d, int n) {
   // Task torque.
   Vec3 a = d.F;
   if (p.coriolis) a -= m.Jdot_qd;
-  d.tau_task = m.J.transpose() * (d.Lambda * a);
+  d.tau_task = J.transpose() * (d.Lambda * a);
   d.Jbar = d.MinvJt * d.Lambda;
   d.P.setIdentity(n, n);
-  d.P.noalias() -= m.J.transpose() * d.Jbar.transpose();
+  d.P.noalias() -= J.transpose() * d.Jbar.transpose();
 }
 
 // τ = τ_fixed + α scratch (scratch: the part that scales) within the model's effort limits,
@@ -75,9 +84,8 @@ void rescaleScratch(const Chain& model, ChainImpedanceData& d, ChainVec& tau) {
 
 }  // namespace
 
-void chainImpedanceTerms(const Chain& model, const ChainImpedanceParams& p, ChainImpedanceData& d,
-                         const ChainVec& q, const ChainVec& qd, const ChainTarget& target) {
-  const int n = model.dof;
+void chainImpedanceModel(const Chain& model, ChainImpedanceData& d, const ChainVec& q,
+                         const ChainVec& qd) {
   ChainData& m = d.model;
   chainKinematics(model, m, q);
   chainJacobians(model, m);
@@ -85,6 +93,21 @@ void chainImpedanceTerms(const Chain& model, const ChainImpedanceParams& p, Chai
   chainMassMatrix(model, m);
   chainBias(model, m, qd);  // C q̇ + G
   m.llt.compute(m.M);
+}
+
+void chainImpedanceTerms(const Chain& model, const ChainImpedanceParams& p, ChainImpedanceData& d,
+                         const ChainVec& q, const ChainVec& qd, const ChainTarget& target,
+                         const JointLock* lock) {
+  chainImpedanceModel(model, d, q, qd);
+  chainImpedanceTask(model, p, d, q, qd, target, lock);
+}
+
+void chainImpedanceTask(const Chain& model, const ChainImpedanceParams& p, ChainImpedanceData& d,
+                        const ChainVec& q, const ChainVec& qd, const ChainTarget& target,
+                        const JointLock* lock) {
+  const int n = model.dof;
+  ChainData& m = d.model;
+  d.locked = anyLocked(lock);
 
   d.x = m.tool_p;
   d.xdot = m.J * qd;
@@ -94,10 +117,10 @@ void chainImpedanceTerms(const Chain& model, const ChainImpedanceParams& p, Chai
   d.pose_task = target.orientation.has_value();
   if (d.pose_task) {
     chainPoseTask(m, qd, d.F, *target.orientation, p.orientation, p.singular_threshold,
-                  p.max_damping2, p.coriolis, d.pose, d.tau_task, d.P);
+                  p.max_damping2, p.coriolis, d.pose, d.tau_task, d.P, lock);
     d.lambda2 = d.pose.lambda2;
   } else {
-    threeDTask(p, d, n);
+    threeDTask(p, d, n, lock);
   }
   d.singular = d.lambda2 > 0.0;
 
@@ -140,7 +163,7 @@ void chainImpedanceTerms(const Chain& model, const ChainImpedanceParams& p, Chai
     if (d.pose_task)
       d.tau_force.noalias() = d.pose.J6.transpose() * (d.pose.Lambda * d.pose.F);
     else
-      d.tau_force.noalias() = m.J.transpose() * (d.Lambda * d.F);
+      d.tau_force.noalias() = (d.locked ? d.Jc : m.J).transpose() * (d.Lambda * d.F);
     d.tau_fixed = d.tau_task - d.tau_force + d.tau_bias + d.tau_limits;
   }
 }

@@ -17,10 +17,14 @@ ChainPoseData makeChainPoseData(int dof) {
 void chainPoseTask(const ChainData& m, const ChainVec& qd, const Vec3& F_position,
                    const ChainOrientationTarget& target, const ChainPoseGains& gains,
                    double singular_threshold, double max_damping2, bool coriolis,
-                   ChainPoseData& d, ChainVec& tau_task, ChainMat& P) {
+                   ChainPoseData& d, ChainVec& tau_task, ChainMat& P, const JointLock* lock) {
   const int n = static_cast<int>(qd.size());
   d.J6.topRows<3>() = m.J;
   d.J6.bottomRows<3>() = m.Jr;
+  if (anyLocked(lock)) {
+    auto J6t = d.J6.transpose();
+    removeLocked(*lock, J6t);  // the locked joints' columns
+  }
 
   d.rotation_error = orientationError(target.rotation, m.tool_R);
   d.rotation_angle = d.rotation_error.norm();
@@ -32,7 +36,7 @@ void chainPoseTask(const ChainData& m, const ChainVec& qd, const Vec3& F_positio
 
   // Λ = (J6 M⁻¹ J6ᵀ)⁻¹ from the eigen-decomposition of A, damped near singularities.
   d.MinvJt = d.J6.transpose();
-  m.llt.solveInPlace(d.MinvJt);
+  lockedFactor(m, lock).solveInPlace(d.MinvJt);
   d.A.noalias() = d.J6 * d.MinvJt;
   d.A = 0.5 * (d.A + d.A.transpose());
   // σmin > ε exactly when A − ε I is positive definite: one Cholesky factorisation decides, and

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "impnav/control/flags.hpp"
+#include "impnav/control/joint_stops.hpp"
 #include "impnav/geometry/distance.hpp"
 #include "impnav/model/chain_crba.hpp"
 #include "impnav/model/chain_forward_dynamics.hpp"
@@ -50,17 +51,17 @@ void plantAcceleration(const Chain& chain, ChainData& data, const ChainVec& q, c
 // force given as a target at rest, x + F_s / K (so its position force is F_s − B ẋ; the
 // orientation part, the null space and the joint-limit dampers are unchanged); in a link episode
 // the link force's torque is in loop.navigation.tau (added to the command by the caller).
-void navigationStep(const ChainScenario& sc, ChainLoop& l, double t) {
+void navigationStep(const ChainScenario& sc, ChainLoop& l, double t, const JointLock* lock) {
   const ChainImpedanceData& c = l.control;
   ArmNavigationState& nav = l.navigation;
   armNavigationStep(*sc.chain, l.nav_params, nav, c.model, l.arm_data, l.obstacles.size(), l.qd,
-                    c.x, c.xdot, l.target.position, c.singular || c.limits_active, sc.dt);
+                    c.x, c.xdot, l.target.position, c.singular || c.limits_active, sc.dt, lock);
   if (nav.nav.mode != ControlMode::navigation || nav.kind != ArmTrap::tool) return;
   const Vec3 x = c.x;
   l.target.position = x + nav.tool_force / sc.controller.stiffness;
   l.target.velocity.setZero();
   l.target.acceleration.setZero();
-  chainImpedanceTerms(*sc.chain, sc.controller, l.control, l.q, l.qd, l.target);
+  chainImpedanceTerms(*sc.chain, sc.controller, l.control, l.q, l.qd, l.target, lock);
   l.target.position = sc.target.positionAt(t);  // the record keeps the real target
 }
 
@@ -90,54 +91,15 @@ bool applyJointStops(const Chain& chain, ChainData& work, ChainVec& q, ChainVec&
   work.llt.solveInPlace(work.M);
   const ChainMat& Minv = work.M;
   // +1: on the upper stop, −1: on the lower one, 0: free
-  auto side = [&](int i) {
+  std::array<int, kMaxChainJoints> sides{};
+  for (int i = 0; i < n; ++i) {
     const ChainJoint& j = chain.joints[i];
-    return q[i] >= j.q_max ? 1 : (q[i] <= j.q_min ? -1 : 0);
-  };
-  // The active set A of stops that push: the impulse λ on A (q̇ = q̇0 + M⁻¹ E_A λ) that makes
-  // q̇_A = 0; a stop whose λ would pull (its sign not against its side) leaves A, a stop joint
-  // left moving outward joins it (the small complementarity problem of a plastic impact).
-  const ChainVec qd0 = qd;
-  std::array<int, kMaxChainJoints> active{};
-  std::array<bool, kMaxChainJoints> in{};
-  for (int i = 0; i < n; ++i) in[static_cast<std::size_t>(i)] = side(i) * qd0[i] > 0.0;
-  ChainMat S(n, n);
-  ChainVec lambda(n), rhs(n);
-  for (int iteration = 0; iteration < 4 * n; ++iteration) {
-    int m = 0;
-    for (int i = 0; i < n; ++i)
-      if (in[static_cast<std::size_t>(i)]) active[static_cast<std::size_t>(m++)] = i;
-    qd = qd0;
-    if (m > 0) {
-      for (int a = 0; a < m; ++a) {
-        rhs[a] = -qd0[active[static_cast<std::size_t>(a)]];
-        for (int b = 0; b < m; ++b)
-          S(a, b) = Minv(active[static_cast<std::size_t>(a)], active[static_cast<std::size_t>(b)]);
-      }
-      lambda.head(m) = S.topLeftCorner(m, m).ldlt().solve(rhs.head(m));
-      for (int a = 0; a < m; ++a) qd += Minv.col(active[static_cast<std::size_t>(a)]) * lambda[a];
-    }
-    // the most pulling stop leaves; else a stop joint moving outward joins; else done
-    int worst = -1;
-    double worst_pull = 0.0;
-    for (int a = 0; a < m; ++a) {
-      const int i = active[static_cast<std::size_t>(a)];
-      const double pull = side(i) * lambda[a];  // > 0: the impulse pulls the joint outward
-      if (pull > worst_pull) {
-        worst_pull = pull;
-        worst = i;
-      }
-    }
-    if (worst >= 0) {
-      in[static_cast<std::size_t>(worst)] = false;
-      continue;
-    }
-    int joins = -1;
-    for (int i = 0; i < n && joins < 0; ++i)
-      if (!in[static_cast<std::size_t>(i)] && side(i) * qd[i] > 1e-12) joins = i;
-    if (joins < 0) break;
-    in[static_cast<std::size_t>(joins)] = true;
+    sides[static_cast<std::size_t>(i)] = q[i] >= j.q_max ? 1 : (q[i] <= j.q_min ? -1 : 0);
   }
+  auto side = [&](int i) { return sides[static_cast<std::size_t>(i)]; };
+  // the stops that push (control/joint_stops.hpp: the plastic impact's active set)
+  std::array<bool, kMaxChainJoints> in{};
+  projectOntoStops(Minv, std::span<const int>(sides.data(), static_cast<std::size_t>(n)), qd, in);
   for (int i = 0; i < n; ++i)  // round-off only (the set above is exact)
     if (side(i) * qd[i] > 0.0) qd[i] = 0.0;
   return true;
@@ -172,6 +134,8 @@ ChainLoop makeChainLoop(const ChainScenario& sc) {
   l.nav_params.singular_threshold = sc.repulsion.singular_threshold;
   l.nav_params.max_damping2 = sc.repulsion.max_damping2;
   l.nav_params.every_held_link = sc.navigation_every_held_link;
+  l.stop_model = sc.joint_stops && sc.stop_model;
+  l.lock = makeJointLock(n);
   if (sc.target_orientation)
     l.target.orientation = ChainOrientationTarget{sc.target_orientation->normalized().toRotationMatrix(),
                                                   Vec3::Zero(), Vec3::Zero()};
@@ -185,18 +149,25 @@ void chainControl(const ChainScenario& sc, ChainLoop& l, double t, ChainStepReco
   l.target.velocity = sc.target.velocityAt(t);
   l.target.acceleration = targetAcceleration(sc.target, t);
   // The terms only: the torque is clipped or rescaled once, below, with the repulsion's.
-  chainImpedanceTerms(chain, sc.controller, l.control, l.q, l.qd, l.target);
+  // Between the model terms and the task: the joints held on their stops, from this state and
+  // the torque the arm was last given (l.tau, not yet overwritten), once for every part.
+  chainImpedanceModel(chain, l.control, l.q, l.qd);
+  const JointLock* lock =
+      l.stop_model && lockJointStops(chain, l.control.model, l.q, l.qd, l.tau, l.lock) ? &l.lock
+                                                                                       : nullptr;
+  chainImpedanceTask(chain, sc.controller, l.control, l.q, l.qd, l.target, lock);
   const ChainImpedanceData& c = l.control;
 
   // The whole arm: repulsion (its torque added before the actuators' clip) and the clearances.
   if (l.whole_arm) {
     if (l.repel)
-      armRepulsionTorque(chain, l.arm, sc.repulsion, l.arm_data, c.model, l.qd, l.obstacles, t);
+      armRepulsionTorque(chain, l.arm, sc.repulsion, l.arm_data, c.model, l.qd, l.obstacles, t,
+                         lock);
     else
       poseArm(chain, l.arm, l.arm_data, c.model);
     armClearance(l.arm, l.arm_data, l.obstacles, t);
   }
-  if (l.detect_traps) navigationStep(sc, l, t);
+  if (l.detect_traps) navigationStep(sc, l, t, lock);
 
   std::uint32_t flags = 0;
   l.commanded = c.tau_task + c.tau_bias + c.tau_null + c.tau_limits;  // before the controller's clip

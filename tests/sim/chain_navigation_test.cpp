@@ -274,6 +274,41 @@ TEST(ChainNavigation, APandaEscapeWithAJointOnItsStopTouchesNothing) {
   EXPECT_GT(j.fcl_self, 0.0);
 }
 
+// The controller's model of the joint stops (ChainScenario::stop_model, control/joint_stops.hpp):
+// a Panda trap scene with joint 4 on its lower stop and the last torque pushing it outward: the
+// step locks it (in the impedance, the repulsion and the navigation) and allocates nothing, and
+// so do the steps that follow (the stops, the lock released or kept).
+TEST(ChainNavigation, StepsWithAJointLockedOnItsStopAllocateNothing) {
+  const bench::TrapArm arm = bench::makeTrapArm("panda");
+  const bench::TrapScene scene = bench::makeTrapScene(arm, bench::TrapFamily::shelf, 0);
+  ASSERT_TRUE(scene.valid);
+  ChainScenario s = bench::withEscape(scene.scenario, true);
+  s.stop_model = true;
+  ChainLoop loop = makeChainLoop(s);
+  const ChainJoint& j4 = s.chain->joints[3];
+  loop.q[3] = j4.q_min;
+  loop.qd.setZero();
+  chainImpedanceModel(*s.chain, loop.control, loop.q, loop.qd);
+  loop.tau = loop.control.model.bias;
+  loop.tau[3] -= 40.0;  // pushing joint 4 into its lower stop
+  ChainStepRecord rec;
+  const std::size_t first = testsupport::countAllocations([&] { step(s, loop, rec, 0); });
+  EXPECT_EQ(first, 0u);
+  EXPECT_TRUE(loop.control.locked);
+  EXPECT_TRUE(loop.lock.locked[3]);
+  EXPECT_EQ(allocationsOf200Steps(s, loop, rec, 1), 0u);
+  // the free model (the default) at the same state locks nothing
+  ChainScenario free = s;
+  free.stop_model = false;
+  ChainLoop l2 = makeChainLoop(free);
+  l2.q = loop.q;
+  l2.q[3] = j4.q_min;
+  l2.qd.setZero();
+  l2.tau = loop.tau;
+  chainControl(free, l2, 0.0, rec);
+  EXPECT_FALSE(l2.control.locked);
+}
+
 // An arm held at several links at once: the trap family `bar` (bench/trap_families.hpp) on the
 // Panda, seed 2 — a bar across the forearm's way, the tool's way free. With the link force on the
 // closest link alone (the default) the arm stays held (not reached at 25 s, 0.2 m short). With

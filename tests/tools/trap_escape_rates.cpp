@@ -11,7 +11,9 @@
 //     [FAMILIES=all] [SATURATION=none]   (none | rescale: controller.saturation of every run,
 //     docs/schemes.md) [LINKS=closest]   (closest | every: the link episode's force on the
 //     closest held link only, the default, or on every body within R of the holder:
-//     ArmNavigationParams::every_held_link)
+//     ArmNavigationParams::every_held_link) [STOPS=default]   (model | free | default: the
+//     controller's model with the joint stops, or every joint taken as free, or
+//     ChainScenario::stop_model's default; control/joint_stops.hpp)
 //   build/ci/tests/impnav_trap_escape_rates --yaml DIR ARM FAMILY SEED   (the scene as two
 //     scenario files, DIR/<name>_escape.yaml and DIR/<name>_plain.yaml, for `impnav run`)
 #include <algorithm>
@@ -158,9 +160,16 @@ int main(int argc, char** argv) {
     return 2;
   }
   const bool every = argc > 6 && std::string(argv[6]) == "every";
+  const std::string stops = argc > 7 ? argv[7] : "default";
+  if (stops != "model" && stops != "free" && stops != "default") {
+    std::fprintf(stderr, "STOPS must be model, free or default, got %s\n", stops.c_str());
+    return 2;
+  }
+  const bool stop_model = stops == "default" ? ChainScenario{}.stop_model : stops == "model";
   const auto withSaturation = [&](ChainScenario s) {
     s.controller.saturation = saturation;
     s.navigation_every_held_link = every;
+    s.stop_model = stop_model;
     return s;
   };
 

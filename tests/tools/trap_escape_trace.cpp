@@ -9,6 +9,8 @@
 //
 //   cmake --build --preset ci --target impnav_trap_escape_trace
 //   build/ci/tests/impnav_trap_escape_trace ARM FAMILY SEED [EVERY=20] [T0=0] [T1=inf] [contacts]
+// (IMPNAV_STOP_MODEL=1 / 0 in the environment: the controller's model with / without the joint
+// stops, control/joint_stops.hpp.)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -43,7 +45,10 @@ int main(int argc, char** argv) {
   const double t0 = argc > 5 ? std::atof(argv[5]) : 0.0;
   const double t1 = argc > 6 ? std::atof(argv[6]) : std::numeric_limits<double>::infinity();
   const bool contacts = argc > 7 && std::string(argv[7]) == "contacts";
-  const ChainScenario sc = withEscape(scene.scenario, true);
+  ChainScenario sc = withEscape(scene.scenario, true);
+  // IMPNAV_STOP_MODEL=1 / 0: the controller's model with / without the joint stops
+  // (ChainScenario::stop_model; else its default)
+  if (const char* e = std::getenv("IMPNAV_STOP_MODEL")) sc.stop_model = std::string(e) == "1";
   const Chain& chain = *sc.chain;
   const int n = chain.dof;
   ChainLoop l = makeChainLoop(sc);
@@ -136,6 +141,12 @@ int main(int argc, char** argv) {
       std::printf(" rev %d | Lmax %.1f l2 %.1e | |F| %.2f |tau_task| %.1f |tau_rep| %.1f | cmd/lim %.2f | |qd| %.2f qd/vlim %.2f | E %.2f J\n",
                   nv.reversals, lam_max, c.lambda2, c.pose_task ? c.pose.F.norm() : c.F.norm(),
                   c.tau_task.norm(), l.arm_data.tau.norm(), sat, l.qd.norm(), vel, energy);
+      if (c.locked) {  // the joints the controller's model holds on their stops (joint_stops.hpp)
+        std::printf("    locked:");
+        for (int i = 0; i < n; ++i)
+          if (l.lock.locked[static_cast<std::size_t>(i)]) std::printf(" joint %d", i + 1);
+        std::printf("\n");
+      }
       // each obstacle pair in range: its distance r, force f, mass m, its separating speed and the
       // separating acceleration each part of the command gives it (n_out · J_p M⁻¹ τ_part)
       for (std::size_t i = 0; contacts && i < l.arm_data.contact_count; ++i) {

@@ -18,7 +18,8 @@
 // and the run 25 s long as theirs (a trap is declared after 2 s at rest, the escape takes
 // seconds); long = the run 25 s long without the escape (what the longer time alone gives);
 // every (with nav) = the link episode's force on every body within R of the holder
-// (ArmNavigationParams::every_held_link);
+// (ArmNavigationParams::every_held_link); stops / free = the controller's model with / without
+// the joint stops (ChainScenario::stop_model, control/joint_stops.hpp; else its default);
 // FAMILY: bar, shelf, table or crossing alone.
 #include <algorithm>
 #include <cstdio>
@@ -70,6 +71,8 @@ int main(int argc, char** argv) {
       collided += sc.baseline_clearance < 0.0;
       ChainScenario scenario = armSceneScenario(shared, sc, true);
       if (rescale) scenario.controller.saturation = Saturation::rescale;
+      if (options.find("stops") != std::string::npos) scenario.stop_model = true;
+      if (options.find("free") != std::string::npos) scenario.stop_model = false;
       if (fade || damped) scenario.repulsion.fade_singular = fade;
       if (longer) scenario.duration = kEscapeDuration;
       if (nav) {

@@ -81,6 +81,7 @@
 #include <vector>
 
 #include "impnav/control/arm_repulsion.hpp"
+#include "impnav/control/joint_stops.hpp"
 #include "impnav/control/navigation.hpp"
 #include "impnav/control/params.hpp"
 #include "impnav/geometry/shapes.hpp"
@@ -180,10 +181,12 @@ ArmNavigationState makeArmNavigationState(const Chain& chain, std::size_t max_ob
 // x, ẋ: tool point and velocity; xd: target point; qd: joint rates; arm_limited: the impedance's
 // inverse was damped (near a singularity) or a joint-limit damper acted at this step.
 // Sets s.nav.mode and s.trap_now; in a tool episode s.tool_force, in a link episode s.tau (else
-// zero). Allocates nothing.
+// zero). With `lock` (control/joint_stops.hpp) holding joints, the link force's g has their
+// entries zeroed and its mass is that of the arm with them held. Allocates nothing.
 void armNavigationStep(const Chain& chain, const ArmNavigationParams& p, ArmNavigationState& s,
                        const ChainData& kin, const ArmRepulsionData& arm,
                        std::size_t obstacle_count, const ChainVec& qd, const Vec3& x,
-                       const Vec3& xdot, const Vec3& xd, bool arm_limited, double dt);
+                       const Vec3& xdot, const Vec3& xd, bool arm_limited, double dt,
+                       const JointLock* lock = nullptr);
 
 }  // namespace impnav

@@ -38,6 +38,7 @@
 #include <string>
 #include <vector>
 
+#include "impnav/control/joint_stops.hpp"
 #include "impnav/control/params.hpp"
 #include "impnav/geometry/broad_phase.hpp"
 #include "impnav/geometry/shapes.hpp"
@@ -149,10 +150,13 @@ ArmRepulsionData makeArmRepulsionData(const Chain& chain, const ArmRepulsionMode
 // controller's kinematics state `kin`: frames (chainKinematics) at q and the Cholesky factor of
 // M (kin.llt), as chainImpedanceTorque leaves ChainImpedanceData::model. Add it to the impedance
 // torque. Allocates nothing; at most model.max_obstacles obstacles (more: impnav::Error).
+// With `lock` (control/joint_stops.hpp) holding joints, each pair's g has its locked entries
+// zeroed and a = gᵀ M_c⁻¹ g: the pair's mass and torque are those of the arm with them held.
 void armRepulsionTorque(const Chain& chain, const ArmRepulsionModel& model,
                         const ArmRepulsionParams& params, ArmRepulsionData& data,
                         const ChainData& kin, const ChainVec& qd,
-                        std::span<const geometry::MovingShape> obstacles, double t);
+                        std::span<const geometry::MovingShape> obstacles, double t,
+                        const JointLock* lock = nullptr);
 
 // Every link–obstacle and self pair exactly, at the posture of the last armRepulsionTorque (or
 // poseArm): sets clearance, closest_shape/obstacle, self_clearance, closest_self_pair, exact.

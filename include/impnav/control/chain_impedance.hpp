@@ -26,6 +26,10 @@
 // (chain_pose_impedance.hpp: F gets the orientation part Ko e_R + Bo (ω_d − ω) + ω̇_d, Λ is the
 // 6 x 6 (J6 M⁻¹ J6ᵀ)⁻¹, J̄ and P are those of J6); the null space, the joint-limit dampers and
 // the clipping are the same. Without an orientation every number is the 3-D one above.
+// Joint stops (control/joint_stops.hpp): given a JointLock, the joints it locks (on their stops,
+// pushed outward) are taken out of the task: their columns of J (J6) are zeroed and M⁻¹ is the
+// inverse of the free joints' block, so Λ, J̄, P (and τ_task) are those of the arm with those
+// joints held; without one (or with none locked) every number is computed exactly as above.
 // Everything is computed in a workspace allocated once (ChainImpedanceData): no heap, no I/O.
 #pragma once
 
@@ -34,6 +38,7 @@
 #include <Eigen/Dense>
 
 #include "impnav/control/chain_pose_impedance.hpp"
+#include "impnav/control/joint_stops.hpp"
 #include "impnav/control/params.hpp"
 #include "impnav/model/chain.hpp"
 
@@ -75,6 +80,8 @@ struct ChainImpedanceData {
   ChainTaskMatrix MinvJt;             // M⁻¹ Jᵀ (n x 3) (3-D task only)
   ChainTaskMatrix Jbar;               // dynamically consistent inverse J̄ = M⁻¹ Jᵀ Λ (n x 3)
   ChainMat P;                         // null-space projector I − Jᵀ J̄ᵀ (or of J6) (n x n)
+  ChainJacobian Jc;                   // J with the locked joints' columns zeroed (3 x n; 3-D task)
+  bool locked = false;                // the last task was that of the arm with joints locked
   ChainPoseData pose;                 // the 6-D task's terms (target with an orientation)
   bool pose_task = false;             // the last step was a 6-D pose task
   // The parts and the total (clipped or rescaled) [N m] (n each): τ = τ_task + τ_bias + τ_null +
@@ -104,9 +111,20 @@ void chainImpedanceTorque(const Chain& model, const ChainImpedanceParams& params
 // data.tau their plain sum, neither clipped nor rescaled (data.clipped, data.rescaled false,
 // data.scale 1): for a caller that adds torques of its own and saturates the total once (the
 // chain simulation: chainRescaleTorque, or the actuators' clip). Allocates nothing.
+// `lock` (control/joint_stops.hpp; made for this state's M): the arm with its joints held.
 void chainImpedanceTerms(const Chain& model, const ChainImpedanceParams& params,
                          ChainImpedanceData& data, const ChainVec& q, const ChainVec& qd,
-                         const ChainTarget& target);
+                         const ChainTarget& target, const JointLock* lock = nullptr);
+
+// chainImpedanceTerms in two parts: the model terms at (q, q̇) into data.model (kinematics,
+// Jacobians, J̇ q̇, M and its factor, the bias C q̇ + G), then the rest for the target. A caller
+// that decides a JointLock from the model terms (lockJointStops) calls the first, then the second
+// with it; chainImpedanceTerms is the two in a row. Allocate nothing.
+void chainImpedanceModel(const Chain& model, ChainImpedanceData& data, const ChainVec& q,
+                         const ChainVec& qd);
+void chainImpedanceTask(const Chain& model, const ChainImpedanceParams& params,
+                        ChainImpedanceData& data, const ChainVec& q, const ChainVec& qd,
+                        const ChainTarget& target, const JointLock* lock = nullptr);
 
 // Cartesian Rescaling of the last chainImpedanceTerms (or chainImpedanceTorque) of `model`
 // (saturation = rescale) with `extra` (n: torques that scale with the command, e.g. the

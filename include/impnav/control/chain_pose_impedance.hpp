@@ -22,6 +22,7 @@
 
 #include <Eigen/Dense>
 
+#include "impnav/control/joint_stops.hpp"
 #include "impnav/model/chain.hpp"
 
 namespace impnav {
@@ -62,10 +63,13 @@ ChainPoseData makeChainPoseData(int dof);
 // For the model terms in `m` (chainKinematics, chainJacobians, chainJdotQd, chainMassMatrix at
 // q and the Cholesky factor m.llt of M) and q̇: fills `d` (F's position part = F_position, the
 // caller's K (x_d − x) + B (ẋ_d − ẋ) + ẍ_d), writes τ_task = J6ᵀ Λ (F − J̇6 q̇) (J̇6 q̇ left out
-// when `coriolis` is false) without C q̇ + G, and the projector P (n x n). Allocates nothing.
+// when `coriolis` is false) without C q̇ + G, and the projector P (n x n). With `lock`
+// (control/joint_stops.hpp) holding joints, J6's columns of the locked joints are zeroed and M⁻¹
+// is M_c⁻¹: the task of the arm with those joints held. Allocates nothing.
 void chainPoseTask(const ChainData& m, const ChainVec& qd, const Vec3& F_position,
                    const ChainOrientationTarget& target, const ChainPoseGains& gains,
                    double singular_threshold, double max_damping2, bool coriolis,
-                   ChainPoseData& d, ChainVec& tau_task, ChainMat& P);
+                   ChainPoseData& d, ChainVec& tau_task, ChainMat& P,
+                   const JointLock* lock = nullptr);
 
 }  // namespace impnav

@@ -61,6 +61,11 @@ struct ChainScenario {
   std::string robot_file;
   std::shared_ptr<const Chain> chain;  // the plant and the controller's model (never null)
   bool joint_stops = true;   // `robot.joint_stops`: inelastic stops at the joint limits
+  // No scenario key (the rates programs set it): with joint_stops, the controller's model has them
+  // too: a joint on its stop that the torque pushes outward is locked in the impedance, the
+  // repulsion and the navigation (control/joint_stops.hpp; docs/trap-escape.md, "Collisions").
+  // Off by default.
+  bool stop_model = false;
   ChainVec home;             // `robot.home` [rad] (empty: none): the IK seed
 
   ChainVec start_q;          // resolved start joints (n) [rad] (IK when `start` is a point)

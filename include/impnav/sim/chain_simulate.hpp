@@ -22,6 +22,7 @@
 #include "impnav/control/arm_navigation.hpp"
 #include "impnav/control/arm_repulsion.hpp"
 #include "impnav/control/chain_impedance.hpp"
+#include "impnav/control/joint_stops.hpp"
 #include "impnav/control/navigation.hpp"
 #include "impnav/core/rotation.hpp"
 #include "impnav/sim/chain_scenario.hpp"
@@ -84,6 +85,10 @@ struct ChainLoop {
   bool detect_traps = false;                    // obstacles and their repulsion
   ArmNavigationParams nav_params;               // the scenario's navigation, R, tolerance, K
   ArmNavigationState navigation;                // the episode's state and the step's force
+  // The joints held on their stops (control/joint_stops.hpp), decided once a step from the state
+  // and the torque of the last step (tau), given to the impedance, repulsion and navigation.
+  bool stop_model = false;                      // scenario.joint_stops && scenario.stop_model
+  JointLock lock;
 };
 
 ChainLoop makeChainLoop(const ChainScenario& scenario);
