@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include <Eigen/Eigenvalues>
+
 #include "impnav/core/error.hpp"
 #include "impnav/geometry/distance.hpp"
 #include "impnav/model/chain_kinematics.hpp"
@@ -81,7 +83,9 @@ void lowerInverse(const Eigen::LLT<ChainMat>& llt, Eigen::Index n, LowerInverse&
   inv.valid = true;
 }
 
-double inverseMassQuadratic(const LowerInverse& inv, const ChainVec& g, Eigen::Index last) {
+// Also writes y = L⁻¹ g to y_out (n entries).
+double inverseMassQuadratic(const LowerInverse& inv, const ChainVec& g, Eigen::Index last,
+                            double* y_out) {
   const Eigen::Index n = inv.n;
   double a = 0.0;
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -89,6 +93,7 @@ double inverseMassQuadratic(const LowerInverse& inv, const ChainVec& g, Eigen::I
     const Eigen::Index m = std::min(i, last);
     double y = 0.0;
     for (Eigen::Index j = 0; j <= m; ++j) y += row[j] * g[j];
+    y_out[i] = y;
     a += y * y;
   }
   return a;
@@ -110,6 +115,57 @@ void addPointJacobianTransposed(const Chain& chain, const ChainData& kin, int bo
 double fieldForce(const RepulsionParams& p, double r, double rdot) {
   const double gap = std::max(r, 0.0) - p.range;
   return p.gain * gap * gap + p.damping * std::max(0.0, -rdot);
+}
+
+// The pair mass of ArmRepulsionParams (faded or damped) for a = gᵀ M⁻¹ g [1/kg].
+double pairMass(const ArmRepulsionParams& p, double a) {
+  return p.fade_singular ? fadedDirectionMass(a, p.singular_threshold)
+                         : dampedDirectionMass(a, p.singular_threshold, p.max_damping2);
+}
+
+using StackMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxStackedPairs,
+                               kMaxStackedPairs>;
+using StackVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxStackedPairs, 1>;
+
+// PairCoupling::stacked (arm_repulsion.hpp): d.tau again from the contacts, the deepest
+// kMaxStackedPairs of them as one task, τ = G m(A_s) f, the rest summed (g m f each).
+void stackedTorque(const ArmRepulsionParams& p, ArmRepulsionData& d) {
+  const int count = static_cast<int>(d.contact_count);
+  // the pair's depth in its range, s = (R − max(r, 0)) / R in [0, 1]
+  auto depth = [&](int c) {
+    const ArmContact& ct = d.contacts[static_cast<std::size_t>(c)];
+    const double range = ct.self ? p.self.range : p.obstacles.range;
+    return std::clamp((range - std::max(ct.distance, 0.0)) / range, 0.0, 1.0);
+  };
+  int* order = d.stack_order.data();
+  for (int c = 0; c < count; ++c) order[c] = c;
+  const int k = std::min(count, kMaxStackedPairs);
+  if (count > k)
+    std::partial_sort(order, order + k, order + count, [&](int x, int y) {
+      const double sx = depth(x), sy = depth(y);
+      return sx > sy || (sx == sy && x < y);
+    });
+  StackMat A(k, k);
+  StackVec s(k), f(k);
+  for (int i = 0; i < k; ++i) {
+    s[i] = depth(order[i]);
+    f[i] = d.contacts[static_cast<std::size_t>(order[i])].force;
+  }
+  for (int i = 0; i < k; ++i)
+    for (int j = 0; j <= i; ++j) {
+      const double aij = d.Y.col(order[i]).dot(d.Y.col(order[j]));
+      A(i, j) = A(j, i) = i == j ? aij : std::min(s[i], s[j]) * aij;
+    }
+  const Eigen::SelfAdjointEigenSolver<StackMat> eig(A);
+  StackVec w = eig.eigenvectors().transpose() * f;
+  for (int i = 0; i < k; ++i) w[i] *= pairMass(p, eig.eigenvalues()[i]);
+  const StackVec mf = eig.eigenvectors() * w;  // Λ f [kg m/s^2]
+  d.tau.setZero();
+  for (int i = 0; i < k; ++i) d.tau.noalias() += mf[i] * d.G.col(order[i]);
+  for (int i = k; i < count; ++i) {
+    const ArmContact& ct = d.contacts[static_cast<std::size_t>(order[i])];
+    d.tau.noalias() += (ct.mass * ct.force) * d.G.col(order[i]);
+  }
 }
 
 }  // namespace
@@ -153,6 +209,9 @@ ArmRepulsionData makeArmRepulsionData(const Chain& chain, const ArmRepulsionMode
   d.Jb = ChainJacobian::Zero(3, n);
   d.g = ChainVec::Zero(n);
   d.tau = ChainVec::Zero(n);
+  d.G = Eigen::MatrixXd::Zero(n, static_cast<Eigen::Index>(d.contacts.size()));
+  d.Y = d.G;
+  d.stack_order.assign(d.contacts.size(), 0);
   return d;
 }
 
@@ -200,9 +259,11 @@ void armRepulsionTorque(const Chain& chain, const ArmRepulsionModel& model,
   auto apply = [&](const RepulsionParams& law, double r, double rdot, int last_body) {
     if (anyLocked(lock)) removeLocked(*lock, d.g);  // the arm with its stopped joints held
     if (!linv.valid) lowerInverse(lockedFactor(kin, lock), chain.dof, linv);
-    const double a = inverseMassQuadratic(linv, d.g, std::min(last_body, chain.dof - 1));
-    const double mass = p.fade_singular ? fadedDirectionMass(a, p.singular_threshold)
-                                        : dampedDirectionMass(a, p.singular_threshold, p.max_damping2);
+    const auto c = static_cast<Eigen::Index>(d.contact_count);
+    d.G.col(c) = d.g;
+    const double a =
+        inverseMassQuadratic(linv, d.g, std::min(last_body, chain.dof - 1), d.Y.col(c).data());
+    const double mass = pairMass(p, a);
     const double f = fieldForce(law, r, rdot);
     d.tau.noalias() += (mass * f) * d.g;
     return std::pair<double, double>{f, mass};
@@ -274,6 +335,7 @@ void armRepulsionTorque(const Chain& chain, const ArmRepulsionModel& model,
       d.closest_self_pair = {};
     }
   }
+  if (p.coupling == PairCoupling::stacked && d.contact_count > 1) stackedTorque(p, d);
   d.exact_stamp = d.pose_stamp;
   d.exact_t = t;
   d.exact_obstacles = no;

@@ -139,6 +139,47 @@ TEST(WholeArmSceneCrossing, TheFadedMassKeepsClearWhereTheDampedMassWhirlsTheArm
                   "arm (> 10 rad/s) and lets a self pair in";
 }
 
+// Several pairs at once (docs/whole-arm.md, "Several pairs at once: summed or stacked"): the
+// hand squeezed between a crossing sphere and the shoulder. The scene is the crossing scene the
+// gcc build makes from seed 23, written out digit for digit so that every compiler runs the same
+// one (clang makes another scene from that seed). With the pairs' torques summed, the sphere's
+// three pairs on link 7 and the hand take back what the hand–link2 self pair pushes (their
+// gradients nearly opposite in the M⁻¹ metric) and the hand sinks into link 2 (FCL, on the
+// recorded joints); stacked, every pair's distance gets its own f and every link stays clear, and
+// the arm still reaches its target.
+TEST(WholeArmSceneCrossing, TheStackedLawKeepsClearWhereTheSummedPairsSqueezeTheHand) {
+  const auto arm = std::make_shared<const Chain>(loadBundledArm("panda"));
+  testsupport::ArmScene sc;
+  sc.family = ArmSceneFamily::crossing;
+  sc.seed = 23;
+  sc.valid = true;
+  sc.q0 = ChainVec(7);
+  sc.q0 << -0.13287240862113878, -0.76876771662710874, -0.1061160544929363, -2.4644746899281724,
+      0.097897132206029802, 1.4939384742247823, 0.89051851531331583;
+  sc.target = Vec3(0.25686881420495944, 0.27607904260065552, 0.39263711899293385);
+  sc.obstacles = {{geometry::Sphere{Vec3(0.53050828372689662, -0.010781331001315567,
+                                         0.50673527740446189),
+                                    0.046171814976295043},
+                   Vec3(-0.22905730612826589, -0.011033727192400873, 0.0)}};
+  sc.link = "panda_link7";
+  ChainScenario s = testsupport::armSceneScenario(arm, sc, true);
+  const testsupport::ArmScenarioOutcome summed = testsupport::runArmScenario(s);
+  s.repulsion.coupling = PairCoupling::stacked;
+  const testsupport::ArmScenarioOutcome stacked = testsupport::runArmScenario(s);
+  for (const auto* o : {&summed, &stacked})
+    std::printf("squeeze %s: clearance %.4f m (%s), self %.4f m, fastest |qd| %.1f rad/s, final "
+                "error %.4f m\n",
+                o == &summed ? "summed" : "stacked", o->loop.min_clearance,
+                o->loop.closest_link.c_str(), o->loop.min_self_clearance, o->fastest,
+                o->loop.final_error);
+  EXPECT_GT(summed.loop.min_clearance, 0.0);
+  EXPECT_LT(summed.loop.min_self_clearance, 0.0) << "the summed law's squeeze";
+  ASSERT_TRUE(stacked.loop.finite);
+  EXPECT_GT(stacked.loop.min_clearance, 0.0);
+  EXPECT_GT(stacked.loop.min_self_clearance, 0.0);
+  EXPECT_TRUE(stacked.loop.reached) << stacked.loop.final_error;
+}
+
 INSTANTIATE_TEST_SUITE_P(Panda, WholeArmScene,
                          ::testing::Values(ArmSceneFamily::bar, ArmSceneFamily::shelf,
                                            ArmSceneFamily::table, ArmSceneFamily::crossing),

@@ -5,18 +5,24 @@
 // self-collision pairs (which are excluded, and why), the clearances, and no allocation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <random>
+#include <utility>
 #include <vector>
+
+#include <Eigen/Eigenvalues>
 
 #include "impnav/control/arm_repulsion.hpp"
 #include "impnav/control/chain_impedance.hpp"
 #include "impnav/geometry/distance.hpp"
 #include "impnav/model/chain_crba.hpp"
+#include "impnav/model/chain_forward_dynamics.hpp"
 #include "impnav/model/chain_kinematics.hpp"
 #include "impnav/model/chain_loader.hpp"
+#include "impnav/model/chain_rnea.hpp"
 #include "impnav/model/chain_shapes.hpp"
 #include "support/alloc_counter.hpp"
 #include "support/chain_states.hpp"
@@ -447,6 +453,171 @@ TEST(ArmRepulsion, ClearanceIsTheMinimumOverEveryPair) {
   EXPECT_LT(kept_self, 40);
 }
 
+// Random postures of an arm with k = 2..4 spheres each sunk 0.5–3 mm into a different moving
+// link shape (every pair in range inside, so every depth s = 1), the arm at rest: the plant's
+// q̈ under the repulsion torque (chainForwardDynamics with gravity compensated) and each pair's
+// r̈ = d/dh r(q + h q̈) by central differences of the posed shapes' signed distance (geometry
+// alone, not the controller's g). Returns, over the postures whose A = Gᵀ M⁻¹ G has every
+// eigenvalue >= ε (no fading), the largest |r̈_i − f_i| / f_i, and how many postures it used.
+std::pair<double, int> worstPairAccelerationError(const Chain& arm, PairCoupling coupling,
+                                                  std::uint64_t seed, int wanted) {
+  const std::size_t no = 4;
+  const ArmRepulsionModel model = makeArmRepulsionModel(arm, no);
+  ArmRepulsionData d = makeArmRepulsionData(arm, model);
+  ChainData kin = makeChainData(arm), fd = makeChainData(arm);
+  ArmRepulsionParams p = obstaclesOnly(3000.0, 0.02, 10.0);
+  p.coupling = coupling;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int n = arm.dof;
+  double worst = 0.0;
+  int used = 0;
+  for (int trial = 0; trial < 4000 && used < wanted; ++trial) {
+    ChainVec q(n);
+    for (int i = 0; i < n; ++i) {
+      const ChainJoint& j = arm.joints[static_cast<std::size_t>(i)];
+      q[i] = j.q_min + (j.q_max - j.q_min) * u(rng);
+    }
+    const int k = 2 + static_cast<int>(u(rng) * 3.0);
+    std::vector<int> shapes;
+    for (int tries = 0; static_cast<int>(shapes.size()) < k && tries < 100; ++tries) {
+      const int i = static_cast<int>(u(rng) * static_cast<double>(arm.shapes.size()));
+      if (arm.shapes[static_cast<std::size_t>(i)].body < 2) continue;  // the base, link 1 barely move
+      if (std::find(shapes.begin(), shapes.end(), i) == shapes.end()) shapes.push_back(i);
+    }
+    std::vector<MovingShape> obs;
+    for (int i : shapes) {
+      const Vec3 dir = Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5).normalized();
+      obs.push_back(sphereNear(arm, q, i, dir, -0.0005 - 0.0025 * u(rng), 0.03));
+    }
+    kinematicsAt(arm, kin, q);
+    armRepulsionTorque(arm, model, p, d, kin, ChainVec::Zero(n), obs, 0.0);
+    const std::size_t count = d.contact_count;
+    if (count < 2 || count > 4) continue;
+    bool inside = true;
+    for (std::size_t c = 0; c < count; ++c) inside = inside && d.contacts[c].distance <= 0.0;
+    if (!inside) continue;
+    Eigen::MatrixXd A(count, count);
+    for (std::size_t i = 0; i < count; ++i)
+      for (std::size_t j = 0; j < count; ++j)
+        A(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
+            d.Y.col(static_cast<Eigen::Index>(i)).dot(d.Y.col(static_cast<Eigen::Index>(j)));
+    if (Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(A).eigenvalues().minCoeff() <
+        p.singular_threshold)
+      continue;
+    ++used;
+    chainKinematics(arm, fd, q);
+    chainBias(arm, fd, ChainVec::Zero(n));
+    const ChainVec tau = d.tau + fd.bias;
+    chainForwardDynamics(arm, fd, q, ChainVec::Zero(n), tau);
+    const ChainVec qdd = fd.qdd;
+    for (std::size_t c = 0; c < count; ++c) {
+      const ArmContact& ct = d.contacts[c];
+      const geometry::Shape ob = obs[static_cast<std::size_t>(ct.other)].shape;
+      const double h = 1e-6;
+      const double rdd = (distanceAt(arm, q + h * qdd, ct.shape, ob) -
+                          distanceAt(arm, q - h * qdd, ct.shape, ob)) / (2 * h);
+      worst = std::max(worst, std::abs(rdd - ct.force) / ct.force);
+    }
+  }
+  return {worst, used};
+}
+
+// Several pairs at once: the stacked law makes every pair's distance accelerate by exactly its
+// f (at depth 1, where A_s = Gᵀ M⁻¹ G); the summed law, each pair decoupled for itself, does not.
+TEST(ArmRepulsion, StackedPairsAccelerateEveryDistanceByItsForce) {
+  for (const char* name : {"panda", "ur5e"}) {
+    SCOPED_TRACE(name);
+    const Chain arm = loadBundledArm(name);
+    const auto [stacked, used] = worstPairAccelerationError(arm, PairCoupling::stacked, 5, 20);
+    const auto [summed, used_summed] = worstPairAccelerationError(arm, PairCoupling::summed, 5, 20);
+    std::printf("%s: %d postures with 2-4 pairs inside: largest |r̈ - f| / f stacked %.2e, "
+                "summed %.2f\n", name, used, stacked, summed);
+    EXPECT_EQ(used, 20);
+    EXPECT_EQ(used_summed, 20);
+    EXPECT_LT(stacked, 1e-4);
+    EXPECT_GT(summed, 0.1);
+  }
+}
+
+// One pair in range (inside, touching, within R, at different directions): the stacked law is
+// the summed one, to the bit.
+TEST(ArmRepulsion, StackedIsTheSummedLawForOnePair) {
+  OneShapePanda s("panda_link5");
+  const Vec3 dirs[] = {Vec3::UnitX(), Vec3::UnitY(), -Vec3::UnitY(), Vec3(0.3, 0.5, 0.8).normalized()};
+  int tested = 0;
+  for (const Vec3& dir : dirs)
+    for (double gap : {-0.004, 0.0, 0.01, 0.04}) {
+      const std::vector<MovingShape> obs = {sphereNear(s.arm, s.q, 0, dir, gap)};
+      ArmRepulsionParams p = obstaclesOnly(3000.0, 0.05, 10.0);
+      armRepulsionTorque(s.arm, s.model, p, s.d, s.kin, ChainVec::Constant(7, -0.3), obs, 0.0);
+      const ChainVec summed = s.d.tau;
+      ASSERT_EQ(s.d.contact_count, 1u);
+      p.coupling = PairCoupling::stacked;
+      armRepulsionTorque(s.arm, s.model, p, s.d, s.kin, ChainVec::Constant(7, -0.3), obs, 0.0);
+      for (int i = 0; i < 7; ++i) EXPECT_EQ(s.d.tau[i], summed[i]);
+      tested += summed.norm() > 0.0;
+    }
+  EXPECT_EQ(tested, 16);
+}
+
+// A pair entering the range at r = R (its field 0 there, the arm at rest) while others are in
+// range: the stacked torque just inside equals the torque just outside (the pair is decoupled at
+// depth 0), and the jump shrinks in proportion to the step, as for a Lipschitz field. The
+// entering pair is coupled to the others (gᵢᵀ M⁻¹ gⱼ ≠ 0), so that this is not the summed
+// law's continuity.
+TEST(ArmRepulsion, StackedTorqueIsContinuousAsAPairEntersTheRange) {
+  const Chain arm = loadBundledArm("panda");
+  const ArmRepulsionModel model = makeArmRepulsionModel(arm, 2);
+  ArmRepulsionData d = makeArmRepulsionData(arm, model);
+  ChainData kin = makeChainData(arm);
+  const ChainVec q = pandaReady();
+  kinematicsAt(arm, kin, q);
+  ArmRepulsionParams p = obstaclesOnly(3000.0, 0.05, 10.0);
+  p.coupling = PairCoupling::stacked;
+  int link5 = -1, link7 = -1;
+  for (std::size_t i = 0; i < arm.shapes.size(); ++i) {
+    if (link5 < 0 && arm.shapes[i].link == "panda_link5") link5 = static_cast<int>(i);
+    if (link7 < 0 && arm.shapes[i].link == "panda_link7") link7 = static_cast<int>(i);
+  }
+  ASSERT_GE(link5, 0);
+  ASSERT_GE(link7, 0);
+  // the first pair deep in range; the second sphere moved along its direction across r = R
+  const MovingShape first = sphereNear(arm, q, link5, Vec3::UnitY(), 0.005, 0.03);
+  auto torqueWithSecondAt = [&](double gap) {
+    const std::vector<MovingShape> obs = {first, sphereNear(arm, q, link7, -Vec3::UnitY(), gap, 0.03)};
+    armRepulsionTorque(arm, model, p, d, kin, ChainVec::Zero(7), obs, 0.0);
+    return std::pair<ChainVec, std::size_t>{d.tau, d.contact_count};
+  };
+  // the entering pair (link7's shape and the second sphere) and its largest coupling
+  torqueWithSecondAt(0.05 - 1e-3);
+  double cosine = 0.0;
+  for (std::size_t c = 0; c < d.contact_count; ++c)
+    if (d.contacts[c].shape == link7 && d.contacts[c].other == 1)
+      for (std::size_t j = 0; j < d.contact_count; ++j)
+        if (j != c) {
+          const auto ci = static_cast<Eigen::Index>(c), cj = static_cast<Eigen::Index>(j);
+          const double cij = d.Y.col(ci).dot(d.Y.col(cj)) / (d.Y.col(ci).norm() * d.Y.col(cj).norm());
+          if (std::abs(cij) > std::abs(cosine)) cosine = cij;
+        }
+  std::printf("%zu pairs in range; the entering pair's largest coupling gᵢᵀ M⁻¹ gⱼ / √(aᵢ aⱼ) = "
+              "%.3f\n", d.contact_count, cosine);
+  EXPECT_GT(std::abs(cosine), 0.1);
+  double last = std::numeric_limits<double>::infinity();
+  for (double h : {1e-3, 1e-4, 1e-5, 1e-6}) {
+    const auto [in, nin] = torqueWithSecondAt(0.05 - h);
+    const auto [out, nout] = torqueWithSecondAt(0.05 + h);
+    ASSERT_EQ(nin, nout + 1) << "one pair enters";
+    ASSERT_GE(nout, 1u);
+    const double jump = (in - out).norm();
+    std::printf("second pair at R -/+ %.0e m: |torque jump| %.3e N m (torque %.3f N m)\n", h,
+                jump, out.norm());
+    EXPECT_LT(jump, last);
+    EXPECT_LT(jump, 1e3 * h * (1.0 + out.norm()));
+    last = jump;
+  }
+}
+
 TEST(ArmRepulsion, AllocatesNothing) {
   const Chain arm = loadBundledArm("panda");
   const ArmRepulsionModel model = makeArmRepulsionModel(arm, 12);
@@ -464,10 +635,26 @@ TEST(ArmRepulsion, AllocatesNothing) {
   p.self = {true, 5000.0, 0.05, 10.0};
   armRepulsionTorque(arm, model, p, d, kin, ChainVec::Constant(7, 0.2), obs, 0.3);
   ASSERT_GT(d.contact_count, 3u);
-  testsupport::AllocationCounter counter;
-  armRepulsionTorque(arm, model, p, d, kin, ChainVec::Constant(7, 0.2), obs, 0.4);
-  armClearance(model, d, obs, 0.4);
-  EXPECT_EQ(counter.stop(), 0u);
+  {
+    testsupport::AllocationCounter counter;
+    armRepulsionTorque(arm, model, p, d, kin, ChainVec::Constant(7, 0.2), obs, 0.4);
+    armClearance(model, d, obs, 0.4);
+    EXPECT_EQ(counter.stop(), 0u);
+  }
+  // the stacked law over the same pairs, and over more than kMaxStackedPairs of them (a wider
+  // range: the deepest stacked, the rest summed)
+  p.coupling = PairCoupling::stacked;
+  for (double range : {0.1, 0.4}) {
+    p.obstacles.range = p.self.range = range;
+    armRepulsionTorque(arm, model, p, d, kin, ChainVec::Constant(7, 0.2), obs, 0.3);
+    if (range > 0.2) {
+      ASSERT_GT(d.contact_count, static_cast<std::size_t>(kMaxStackedPairs));
+    }
+    testsupport::AllocationCounter counter;
+    armRepulsionTorque(arm, model, p, d, kin, ChainVec::Constant(7, 0.2), obs, 0.4);
+    EXPECT_EQ(counter.stop(), 0u) << "range " << range << ", " << d.contact_count << " pairs";
+    EXPECT_TRUE(d.tau.allFinite());
+  }
 }
 
 }  // namespace

@@ -14,6 +14,8 @@
 //     ArmNavigationParams::every_held_link) [STOPS=default]   (model | free | default: the
 //     controller's model with the joint stops, or every joint taken as free, or
 //     ChainScenario::stop_model's default; control/joint_stops.hpp)
+//     [COUPLING=summed]   (summed | stacked: the whole-arm repulsion's
+//     ArmRepulsionParams::coupling, control/arm_repulsion.hpp)
 //   build/ci/tests/impnav_trap_escape_rates --yaml DIR ARM FAMILY SEED   (the scene as two
 //     scenario files, DIR/<name>_escape.yaml and DIR/<name>_plain.yaml, for `impnav run`)
 #include <algorithm>
@@ -166,10 +168,17 @@ int main(int argc, char** argv) {
     return 2;
   }
   const bool stop_model = stops == "default" ? ChainScenario{}.stop_model : stops == "model";
+  if (argc > 8 && std::string(argv[8]) != "summed" && std::string(argv[8]) != "stacked") {
+    std::fprintf(stderr, "COUPLING must be summed or stacked, got %s\n", argv[8]);
+    return 2;
+  }
+  const PairCoupling coupling =
+      argc > 8 && std::string(argv[8]) == "stacked" ? PairCoupling::stacked : PairCoupling::summed;
   const auto withSaturation = [&](ChainScenario s) {
     s.controller.saturation = saturation;
     s.navigation_every_held_link = every;
     s.stop_model = stop_model;
+    s.repulsion.coupling = coupling;
     return s;
   };
 

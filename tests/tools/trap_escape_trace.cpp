@@ -8,7 +8,11 @@
 // docs/trap-escape.md ("Collisions") reads the flailing seeds with it.
 //
 //   cmake --build --preset ci --target impnav_trap_escape_trace
-//   build/ci/tests/impnav_trap_escape_trace ARM FAMILY SEED [EVERY=20] [T0=0] [T1=inf] [contacts]
+//   build/ci/tests/impnav_trap_escape_trace ARM FAMILY SEED [EVERY=20] [T0=0] [T1=inf] [OPTIONS]
+// OPTIONS, joined by '+': contacts (each obstacle pair's separating accelerations, below),
+// pairs (every pair in range, self pairs too: what each part of the command gives its distance,
+// its own repulsion and the other pairs' apart; tests/support/pair_accelerations.hpp), stacked
+// (ArmRepulsionParams::coupling stacked).
 // (IMPNAV_STOP_MODEL=1 / 0 in the environment: the controller's model with / without the joint
 // stops, control/joint_stops.hpp.)
 #include <algorithm>
@@ -26,6 +30,7 @@
 #include "impnav/model/chain_crba.hpp"
 #include "impnav/model/chain_rnea.hpp"
 #include "impnav/sim/chain_simulate.hpp"
+#include "support/pair_accelerations.hpp"
 
 using namespace impnav;
 using namespace impnav::bench;
@@ -44,8 +49,12 @@ int main(int argc, char** argv) {
   const int every = argc > 4 ? std::max(1, std::atoi(argv[4])) : 20;
   const double t0 = argc > 5 ? std::atof(argv[5]) : 0.0;
   const double t1 = argc > 6 ? std::atof(argv[6]) : std::numeric_limits<double>::infinity();
-  const bool contacts = argc > 7 && std::string(argv[7]) == "contacts";
+  const std::string options = argc > 7 ? argv[7] : "";
+  const bool contacts = options.find("contacts") != std::string::npos;
+  const bool pairs = options.find("pairs") != std::string::npos;
   ChainScenario sc = withEscape(scene.scenario, true);
+  if (options.find("stacked") != std::string::npos) sc.repulsion.coupling = PairCoupling::stacked;
+  testsupport::PairHistory history;
   // IMPNAV_STOP_MODEL=1 / 0: the controller's model with / without the joint stops
   // (ChainScenario::stop_model; else its default)
   if (const char* e = std::getenv("IMPNAV_STOP_MODEL")) sc.stop_model = std::string(e) == "1";
@@ -198,7 +207,14 @@ int main(int argc, char** argv) {
     }
     if (k == steps) break;
     qd_before = l.qd;
+    ChainVec minv_rep = l.arm_data.tau, minv_nav = l.navigation.tau,
+             minv_imp = c.tau_task + c.tau_null + c.tau_limits;
+    c.model.llt.solveInPlace(minv_rep);
+    c.model.llt.solveInPlace(minv_nav);
+    c.model.llt.solveInPlace(minv_imp);
     chainAdvance(sc, l);
+    testsupport::printPairAccelerations(chain, l.arm_data, minv_rep, minv_imp, minv_nav, l.qdd,
+                                        history, k, sc.dt, pairs && print);
     if (print && contacts) {
       std::printf("    qdd");
       for (int i = 0; i < n; ++i) std::printf(" %.1f", l.qdd[i]);

@@ -20,6 +20,8 @@
 // every (with nav) = the link episode's force on every body within R of the holder
 // (ArmNavigationParams::every_held_link); stops / free = the controller's model with / without
 // the joint stops (ChainScenario::stop_model, control/joint_stops.hpp; else its default);
+// stacked = ArmRepulsionParams::coupling stacked (several pairs in range as one task; summed,
+// the default, otherwise);
 // FAMILY: bar, shelf, table or crossing alone.
 #include <algorithm>
 #include <cstdio>
@@ -74,6 +76,8 @@ int main(int argc, char** argv) {
       if (options.find("stops") != std::string::npos) scenario.stop_model = true;
       if (options.find("free") != std::string::npos) scenario.stop_model = false;
       if (fade || damped) scenario.repulsion.fade_singular = fade;
+      if (options.find("stacked") != std::string::npos)
+        scenario.repulsion.coupling = PairCoupling::stacked;
       if (longer) scenario.duration = kEscapeDuration;
       if (nav) {
         scenario.navigation = NavigationParams{};

@@ -46,6 +46,24 @@
 
 namespace impnav {
 
+// How the torques of several pairs in range at once are combined.
+//   summed:  each pair decoupled for itself, τ = Σ g_i m_i f_i (the law above, pair by pair).
+//     Pair j then moves pair i's distance too (r̈_i = f_i + Σ_j≠i g_iᵀ M⁻¹ g_j m_j f_j).
+//   stacked: the pairs in range as one task, G = [g_1 … g_k], τ = G Λ f with Λ the k x k mass
+//     of the stacked distances: Λ = m(A_s), the pair mass above (faded or damped) applied to
+//     the eigenvalues of the k x k matrix A_s, (A_s)_ii = a_i = gᵢᵀ M⁻¹ gᵢ and
+//     (A_s)_ij = min(s_i, s_j) gᵢᵀ M⁻¹ gⱼ, s_i = (R − max(r_i, 0)) / R the pair's depth in its
+//     range: two pairs are coupled as much as the shallower of them is deep. At contact and
+//     inside (every s = 1) A_s = Gᵀ M⁻¹ G and the pairs' distances accelerate by exactly their
+//     f's, r̈_i = f_i (where its eigenvalues are >= ε); a pair entering at r = R (s = 0) is
+//     decoupled from the others (and its field is 0 there), so the torque stays continuous as
+//     pairs enter and leave, Lipschitz in the distances. One pair, or pairs with
+//     gᵢᵀ M⁻¹ gⱼ = 0: the summed law exactly. A_s is positive semi-definite (min(s_i, s_j) is a
+//     positive semi-definite kernel; Schur's product theorem). At most kMaxStackedPairs pairs
+//     (the deepest) are stacked, the rest summed. docs/whole-arm.md has what it changes.
+enum class PairCoupling { summed, stacked };
+inline constexpr int kMaxStackedPairs = 16;
+
 struct ArmRepulsionParams {
   RepulsionParams obstacles;          // Ko [1/(m s^2)], R [m], Bo [1/s] against obstacles
   RepulsionParams self;               // the same law between the arm's own links
@@ -56,6 +74,8 @@ struct ArmRepulsionParams {
   // largest, ~1/λmax², as a → 0 (the law before). docs/whole-arm.md ("What fails, and why") has
   // why and what it changes.
   bool fade_singular = true;
+  // Several pairs in range at once (PairCoupling): summed (default) or stacked.
+  PairCoupling coupling = PairCoupling::summed;
 };
 
 // The mass [kg] of a point's coordinate along a joint-space direction g, m = 1 / (a + λ²) with
@@ -125,6 +145,11 @@ struct ArmRepulsionData {
   ChainJacobian Ja, Jb;                        // scratch (3 x n), for callers (src/bench)
   ChainVec g;                                  // scratch (n): the pair's gradient g
   ChainVec tau;                                // the repulsion torque [N m] (n)
+  // Per contact c (column c, the first contact_count valid): its gradient g (n) and L⁻¹ g with
+  // M = L Lᵀ (n), so that gᵢᵀ M⁻¹ gⱼ = Y.col(i) · Y.col(j).
+  Eigen::MatrixXd G, Y;
+  // The stacked law's scratch (PairCoupling::stacked): the contacts by depth (one per contact).
+  std::vector<int> stack_order;
   // Clearances of the last step (only for a law that is enabled; else +infinity). Exact when a
   // pair was within R; else (exact = false) R itself, a lower bound (every pair is farther).
   // armClearance computes every pair exactly.
