@@ -18,6 +18,8 @@
 //   joints can barely move along n) it fades to 0 with a; fade_singular = false: 1/(a + λ²), λ²
 //   = λmax² (1 − (a/ε)²) of chain_impedance.hpp. Inside (r < 0) the field saturates at Ko R².
 //   The field is the gradient of the potential U(q) = Ko (R − r(q))³ / 3: τ_field = −m ∇U.
+// Several pairs in range at once: their torques summed (default), or stacked into one task so
+// that each pair's distance accelerates by its own f (PairCoupling, below).
 // The thesis' tool-point case is one pair with A = the tool point; the thesis arms keep
 // repulsion.hpp (their results are the regression suite).
 //
