@@ -30,6 +30,9 @@ Bound boundOf(const Shape& s) {
       const double u = v.size[(k + 1) % 3], w = v.size[(k + 2) % 3];
       b.core_radius = 0.5 * std::sqrt(u * u + w * w);
       b.segment = true;
+      b.box = true;
+      b.axes = v.rotation;
+      b.half_size = 0.5 * v.size;
       break;
     }
     case ShapeKind::capsule: {

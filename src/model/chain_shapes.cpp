@@ -19,11 +19,6 @@ geometry::LinkShape linkShapeOf(const ChainShape& s) {
   return geometry::Sphere{s.origin, s.radius};
 }
 
-geometry::RigidTransform bodyPose(const ChainData& data, int body) {
-  if (body < 0) return {};
-  return {data.R[static_cast<std::size_t>(body)], data.p[static_cast<std::size_t>(body)]};
-}
-
 void poseChainShapes(const Chain& chain, const ChainData& data,
                      std::span<const geometry::LinkShape> link_shapes,
                      std::span<geometry::Shape> out) {

@@ -36,7 +36,32 @@ TEST(BroadPhase, BoundIsALowerBoundOfTheDistance) {
     EXPECT_LE(boundDistance(boundOf(a), boundOf(b)), d + 1e-12) << "#" << k;
     EXPECT_LE(capsuleBoundDistance(boundOf(a), boundOf(b)), d + 1e-12) << "#" << k;
     EXPECT_LE(capsuleBoundDistance(boundOf(b), boundOf(a)), d + 1e-12) << "#" << k;
+    // the slab test of a box against the other's bounding capsule (penetrating pairs included)
+    if (kindOf(b) == ShapeKind::box && kindOf(a) != ShapeKind::halfspace) {
+      EXPECT_LE(slabBoundDistance(boundOf(a), boundOf(b)), d + 1e-12) << "#" << k;
+    }
+    if (kindOf(a) == ShapeKind::box && kindOf(b) != ShapeKind::halfspace) {
+      EXPECT_LE(slabBoundDistance(boundOf(b), boundOf(a)), d + 1e-12) << "#" << k;
+    }
   }
+}
+
+// A ball over the middle of a plate's face: the plate's bounding capsule (its long axis, as thick
+// as the plate is wide) reaches the ball, its slabs do not; the slab test skips the pair, and
+// is exact here (the gap over the face).
+TEST(BroadPhase, SlabTestSkipsABallOverAPlateThatTheCapsuleKeeps) {
+  const Bound plate = boundOf(Shape(Box{Vec3::Zero(), Vec3(0.2, 0.2, 0.02), Mat3::Identity()}));
+  const Bound ball = boundOf(Shape(Sphere{Vec3(0.03, -0.02, 0.06), 0.01}));
+  EXPECT_TRUE(plate.box);
+  EXPECT_LT(capsuleBoundDistance(ball, plate), 0.0);
+  EXPECT_NEAR(slabBoundDistance(ball, plate), 0.04, 1e-15);
+  EXPECT_FALSE(mayBeWithin(ball, plate, 0.039));
+  EXPECT_FALSE(mayBeWithin(plate, ball, 0.039));
+  EXPECT_TRUE(mayBeWithin(ball, plate, 0.041));
+  // a capsule lying over the face, parallel to it: its whole segment projects onto the face
+  const Bound bar = boundOf(Shape(Capsule{Vec3(-0.05, 0.0, 0.05), Vec3(0.05, 0.03, 0.05), 0.01}));
+  EXPECT_NEAR(slabBoundDistance(bar, plate), 0.03, 1e-15);
+  EXPECT_FALSE(mayBeWithin(bar, plate, 0.029));
 }
 
 // The bounding capsule of a capsule is the capsule: its bound distance to a sphere or another
@@ -97,6 +122,9 @@ TEST(BroadPhase, NeverSkipsAPairWithinRange) {
       EXPECT_NEAR(direct.radius, world_bounds[i].radius, 1e-12);
       EXPECT_LE((direct.half - world_bounds[i].half).norm(), 1e-12);
       EXPECT_NEAR(direct.core_radius, world_bounds[i].core_radius, 1e-12);
+      EXPECT_EQ(direct.box, world_bounds[i].box);
+      EXPECT_LE((direct.axes - world_bounds[i].axes).norm(), 1e-12);
+      EXPECT_LE((direct.half_size - world_bounds[i].half_size).norm(), 1e-15);
     }
   }
   // The broad phase does skip: most random pairs are far apart.

@@ -8,7 +8,10 @@
 // axis plus its radius; box = its longest axis plus the half diagonal of its cross-section; sphere
 // = a zero segment). So the distance between two bounds (or between a bound and a half-space,
 // which is exact for a sphere or capsule) is a lower bound of the shapes' distance: a pair whose
-// bound is beyond the range R is skipped, and a pair within R is never skipped. Link bounds are
+// bound is beyond the range R is skipped, and a pair within R is never skipped. A box is also the
+// intersection of its three slabs: between the spheres and the capsules, a box pair is tested by
+// the gap along the box's axes (slabBoundDistance), which skips a link beside a plate's face
+// (the plate's bounding capsule is as thick as the plate is wide). Link bounds are
 // computed once in the link frame (boundOf(LinkShape)) and moved with the link each step
 // (moved()); obstacle bounds from the obstacle's shape at time t.
 #pragma once
@@ -30,6 +33,9 @@ struct Bound {
   Vec3 half = Vec3::Zero();       // the bounding capsule's segment: center ± half [m]
   double core_radius = 0.0;       // the bounding capsule's radius [m]
   bool segment = false;           // half != 0: the capsule test can be tighter than the sphere's
+  bool box = false;               // the shape is the box (axes, half_size): the slab test
+  Mat3 axes = Mat3::Identity();   // the box's axes (columns) [-]
+  Vec3 half_size = Vec3::Zero();  // the box's half edge lengths along its axes [m]
 };
 
 // The smallest sphere about the shape's centre that contains it (a half-space is its own bound).
@@ -42,6 +48,7 @@ inline Bound moved(const Bound& b, const RigidTransform& x) {
   out.center = x.apply(b.center);
   if (b.half_space) out.normal = x.rotation * b.normal;
   if (b.segment) out.half = x.rotation * b.half;
+  if (b.box) out.axes = x.rotation * b.axes;
   return out;
 }
 
@@ -59,6 +66,19 @@ inline double boundDistance(const Bound& a, const Bound& b) {
 // boundDistance for capsules, cylinders and elongated boxes; it costs a segment–segment distance.
 double capsuleBoundDistance(const Bound& a, const Bound& b);
 
+// A lower bound of the distance of the shape inside a's bounding capsule (or sphere; not a
+// half-space) to the box b (b.box) from the box's slabs [m]: along each box axis, the gap between
+// the projections of a's segment and of the box, less a's radius; the largest of the three (the
+// distance is at least the gap along any unit direction, penetration included). Costs two
+// 3 x 3 products, no division or square root; for a capsule beside a plate's face it is tighter
+// than the plate's bounding capsule.
+inline double slabBoundDistance(const Bound& a, const Bound& b) {
+  const Vec3 c = b.axes.transpose() * (a.center - b.center);
+  const Vec3 e = a.segment ? Vec3((b.axes.transpose() * a.half).cwiseAbs()) : Vec3::Zero();
+  const double r = a.segment ? a.core_radius : a.radius;
+  return (c.cwiseAbs() - e - b.half_size).maxCoeff() - r;
+}
+
 // Rounding guard of the capsule test [m]: the bound and the exact distance are computed by
 // different formulas, so a pair is skipped only when its bound exceeds the range by more than
 // rounding can explain.
@@ -73,15 +93,21 @@ inline bool spheresMayBeWithin(const Bound& a, const Bound& b, double range) {
 }
 
 // The stages after the spheres' (for a pair that passed spheresMayBeWithin): a half-space's
-// exact bound, then the capsule test when a bound is elongated (capsuleBoundDistance).
+// exact bound; else the slab test when either is a box; then the capsule test when a bound is
+// elongated (capsuleBoundDistance).
 inline bool capsulesMayBeWithin(const Bound& a, const Bound& b, double range) {
-  if ((a.half_space || b.half_space) && boundDistance(a, b) > range) return false;
+  if (a.half_space || b.half_space) {
+    if (boundDistance(a, b) > range) return false;
+  } else if (b.box || a.box) {
+    if ((b.box ? slabBoundDistance(a, b) : slabBoundDistance(b, a)) > range + kBoundSlack)
+      return false;
+  }
   return !(a.segment || b.segment) || capsuleBoundDistance(a, b) <= range + kBoundSlack;
 }
 
 // false only if the shapes in the bounds are certainly farther apart than range [m]. Costs a
 // squared norm and a comparison when the bounding spheres are apart (no square root); when they
-// overlap and a bound is elongated, also the capsule test (capsuleBoundDistance).
+// overlap, also the slab test for a box and the capsule test for an elongated bound.
 inline bool mayBeWithin(const Bound& a, const Bound& b, double range) {
   return spheresMayBeWithin(a, b, range) && capsulesMayBeWithin(a, b, range);
 }

@@ -9,6 +9,7 @@
 // A shape of body -1 (the base) is posed by the identity: it never moves.
 #pragma once
 
+#include <cstddef>
 #include <span>
 
 #include "impnav/geometry/shapes.hpp"
@@ -20,7 +21,12 @@ namespace impnav {
 geometry::LinkShape linkShapeOf(const ChainShape& s);
 
 // base_T_body for body (0 .. dof-1; -1 = the base: identity) at the last chainKinematics.
-geometry::RigidTransform bodyPose(const ChainData& data, int body);
+// Inline: it is called per shape per step, and a returned transform read back from another
+// function's stores costs more than the copy.
+inline geometry::RigidTransform bodyPose(const ChainData& data, int body) {
+  if (body < 0) return {};
+  return {data.R[static_cast<std::size_t>(body)], data.p[static_cast<std::size_t>(body)]};
+}
 
 // Every shape of `chain` (in chain.shapes order) posed in the base frame at the q of the last
 // chainKinematics; `link_shapes` are linkShapeOf of each (computed once by the caller), `out`
