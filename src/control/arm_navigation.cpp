@@ -154,6 +154,7 @@ void armNavigationStep(const Chain& chain, const ArmNavigationParams& p, ArmNavi
   NavigationState<3>& nav = s.nav;
   s.trap_now = false;
   s.tool_force.setZero();
+  s.tool_target = false;
   s.tau.setZero();
   s.held_bodies = 0;
   const std::span<const geometry::Shape> obstacles(arm.obstacles.data(),
@@ -211,6 +212,7 @@ void armNavigationStep(const Chain& chain, const ArmNavigationParams& p, ArmNavi
     s.recurrences += recurs;
     s.reversals = 0;
     s.was_limited = arm_limited;
+    s.window_body = -1;
     ++nav.episodes;
   }
 
@@ -278,6 +280,7 @@ void armNavigationStep(const Chain& chain, const ArmNavigationParams& p, ArmNavi
          toolWayFree()))
       return endEpisode(s, true);
     s.shape = held;
+    s.held_point = c.point_a;
     v1 = -c.normal;
     chainPointJacobian(chain, kin, chain.shapes[static_cast<std::size_t>(held)].body, c.point_a,
                        s.J);
@@ -288,7 +291,38 @@ void armNavigationStep(const Chain& chain, const ArmNavigationParams& p, ArmNavi
   // not feasible for it), at once: on the step it gets there.
   const bool limited_now = arm_limited && !s.was_limited;
   s.was_limited = arm_limited;
-  if (nav.slow_time >= p.law.trap_time || limited_now) {
+  // No progress is a stall too: the episode's point (the tool point, or the held point as a point
+  // of its body) moved less than trap_speed × trap_time net over a window of trap_time — a point
+  // that vibrates round where it is resets the speed test at every peak, not this one.
+  bool no_progress = false;
+  if (p.stall_by_progress) {
+    const int body = s.kind == ArmTrap::tool ? -2 : chain.shapes[static_cast<std::size_t>(held)].body;
+    auto pointOf = [&](int b, const Vec3& local) -> Vec3 {
+      if (b == -2) return x;
+      const auto bi = static_cast<std::size_t>(b);
+      return kin.p[bi] + kin.R[bi] * local;
+    };
+    if (s.window_body != -1) {
+      s.window_time += dt;
+      if (s.window_time >= p.law.trap_time) {
+        no_progress = (pointOf(s.window_body, s.window_local) - s.window_start).squaredNorm() <
+                      std::pow(p.law.trap_speed * p.law.trap_time, 2);
+        s.window_body = -1;  // a new window from here
+      }
+    }
+    if (s.window_body == -1) {
+      s.window_body = body;
+      s.window_time = 0.0;
+      if (body == -2) {
+        s.window_start = x;
+      } else {
+        const auto bi = static_cast<std::size_t>(body);
+        s.window_start = s.held_point;
+        s.window_local = kin.R[bi].transpose() * (s.held_point - kin.p[bi]);
+      }
+    }
+  }
+  if (nav.slow_time >= p.law.trap_time || limited_now || no_progress) {
     // Stalled: the other sense; then the tangent across (the axis turned a right angle about
     // V1: over instead of round); then its other sense; then the episode ends.
     if (s.reversals >= 3) return endEpisode(s, false);
@@ -300,6 +334,7 @@ void armNavigationStep(const Chain& chain, const ArmNavigationParams& p, ArmNavi
       nav.axis = -nav.axis;
     }
     nav.slow_time = 0.0;
+    s.window_body = -1;
     ++s.reversals;
   }
 
@@ -308,8 +343,10 @@ void armNavigationStep(const Chain& chain, const ArmNavigationParams& p, ArmNavi
     // the tangent, and beyond the range R the impedance's stiffness back toward the distance R
     // (a wall follower at the edge of the repulsion: the tool neither drifts off nor digs in)
     s.tool_force = p.law.gain * dir - p.stiffness * std::max(0.0, gap - p.range) * v1;
+    s.tool_target = true;
     return;
   }
+  s.tool_target = !p.link_attraction;  // the tool at rest where it is: only its damping
   // g = Jᵀ t at the held point whose Jacobian is s.J, and the decoupled mass along t: m g alone
   // accelerates that point along t at 1 m/s².
   auto directionMass = [&](const Vec3& t) {

@@ -56,7 +56,7 @@ void navigationStep(const ChainScenario& sc, ChainLoop& l, double t, const Joint
   ArmNavigationState& nav = l.navigation;
   armNavigationStep(*sc.chain, l.nav_params, nav, c.model, l.arm_data, l.obstacles.size(), l.qd,
                     c.x, c.xdot, l.target.position, c.singular || c.limits_active, sc.dt, lock);
-  if (nav.nav.mode != ControlMode::navigation || nav.kind != ArmTrap::tool) return;
+  if (nav.nav.mode != ControlMode::navigation || !nav.tool_target) return;
   const Vec3 x = c.x;
   l.target.position = x + nav.tool_force / sc.controller.stiffness;
   l.target.velocity.setZero();
@@ -136,6 +136,8 @@ ChainLoop makeChainLoop(const ChainScenario& sc) {
   l.nav_params.every_held_link = sc.navigation_every_held_link;
   l.stop_model = sc.joint_stops && sc.stop_model;
   l.lock = makeJointLock(n);
+  l.nav_params.stall_by_progress = sc.navigation_stall_by_progress;
+  l.nav_params.link_attraction = sc.navigation_link_attraction;
   if (sc.target_orientation)
     l.target.orientation = ChainOrientationTarget{sc.target_orientation->normalized().toRotationMatrix(),
                                                   Vec3::Zero(), Vec3::Zero()};

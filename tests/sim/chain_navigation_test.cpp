@@ -11,6 +11,8 @@
 //   - a Panda escape with a joint resting on its stop (trap scene box 24) touches nothing;
 //   - an arm held at several links at once (a trap family's bar scene) escapes: every held body
 //     gets its own tangent;
+//   - a link episode whose speed test is fooled by a vibrating held point stalls by its lack of
+//     progress (stall_by_progress) and escapes (a bar scene chosen by the default scheme's run);
 //   - steps in navigation allocate nothing.
 #include <gtest/gtest.h>
 
@@ -346,6 +348,69 @@ TEST(ChainNavigation, AnArmHeldAtSeveralLinksEscapesWithATangentForEach) {
   EXPECT_GT(esc.navigation_rows, 0);
   EXPECT_GT(esc.fcl_min, 0.0);
   EXPECT_GT(esc.fcl_self, 0.0);
+}
+
+// A link episode whose stall test is fooled (docs/trap-escape.md, "Why the Panda fails"): the
+// held point vibrates round where it is, its speed peaks above trap_speed again and again, so the
+// speed test alone (the default) never declares a stall and the episode goes on without progress
+// until the run ends. The scene is the first Panda bar scene (trap family, seeds from 0) whose
+// run with the default scheme stays in one link episode for 15 s or more without a stall and ends
+// short of its target: a condition on the old scheme's run only. With the progress test
+// (ArmNavigationParams::stall_by_progress: less than trap_speed × trap_time of net motion of the
+// held point, as a point of its body, over trap_time is a stall too) the episode turns to its
+// other tangents and the arm reaches its target, no link touching (FCL on every recorded posture,
+// the controller's self pairs); its steps with the progress window allocate nothing.
+TEST(ChainNavigation, ALinkEpisodeFooledByAVibrationStallsByItsProgressAndEscapes) {
+  const bench::TrapArm arm = bench::makeTrapArm("panda");
+  int chosen = -1;
+  bench::TrapScene scene;
+  for (int seed = 0; seed < 50 && chosen < 0; ++seed) {
+    scene = bench::makeTrapScene(arm, bench::TrapFamily::bar, static_cast<std::uint64_t>(seed));
+    if (!scene.valid) continue;
+    const ChainScenario old = bench::withEscape(scene.scenario, true);
+    ASSERT_FALSE(old.navigation_stall_by_progress);
+    ChainLoop loop = makeChainLoop(old);
+    ChainStepRecord rec;
+    double unstalled = 0.0, longest = 0.0;
+    int reversals = 0, episodes = 0;
+    const long steps = std::lround(old.duration / old.dt);
+    for (long k = 0; k < steps; ++k) {
+      step(old, loop, rec, k);
+      const ArmNavigationState& nv = loop.navigation;
+      const bool link = nv.nav.mode == ControlMode::navigation && nv.kind == ArmTrap::link;
+      const bool event = nv.nav.episodes != episodes || nv.reversals != reversals;
+      unstalled = link && !event ? unstalled + old.dt : 0.0;
+      longest = std::max(longest, unstalled);
+      episodes = nv.nav.episodes;
+      reversals = nv.reversals;
+    }
+    const double error = (loop.control.x - old.target.positionAt(old.duration)).norm();
+    if (longest >= 15.0 && error > old.tolerance) chosen = seed;
+  }
+  ASSERT_GE(chosen, 0) << "no bar scene where the speed test alone is fooled";
+  RecordProperty("seed", chosen);
+
+  ChainScenario s = bench::withEscape(scene.scenario, true);
+  s.navigation_stall_by_progress = true;
+  const Judged esc = runAndJudge(s, true);
+  EXPECT_TRUE(esc.run.metrics.trap_detected);
+  EXPECT_EQ(esc.run.metrics.status, 0);
+  EXPECT_LE(esc.run.metrics.final_error, s.tolerance) << "seed " << chosen;
+  EXPECT_GT(esc.navigation_rows, 0);
+  EXPECT_GT(esc.fcl_min, 0.0);
+  EXPECT_GT(esc.fcl_self, 0.0);
+
+  ChainLoop loop = makeChainLoop(s);
+  ChainStepRecord rec;
+  long k = 0;
+  for (; static_cast<double>(k) * s.dt < s.duration &&
+         !(loop.navigation.nav.mode == ControlMode::navigation && loop.navigation.kind == ArmTrap::link);
+       ++k)
+    step(s, loop, rec, k);
+  ASSERT_EQ(loop.navigation.kind, ArmTrap::link);
+  EXPECT_EQ(allocationsOf200Steps(s, loop, rec, k), 0u);
+  EXPECT_EQ(loop.navigation.nav.mode, ControlMode::navigation);
+  EXPECT_GE(loop.navigation.window_body, 0);  // the progress window follows a body's point
 }
 
 // Steps in both kinds of episode (the bin: a tool episode; the held elbow: a link episode)

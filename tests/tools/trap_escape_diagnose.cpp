@@ -17,7 +17,8 @@
 // more bodies within R of some obstacle, two or more obstacles within R, a joint on its stop.
 //
 //   cmake --build --preset ci --target impnav_trap_escape_diagnose
-//   build/ci/tests/impnav_trap_escape_diagnose ARM FAMILY [SEEDS=10] [FIRST=0] [quiet]
+//   build/ci/tests/impnav_trap_escape_diagnose ARM FAMILY [SEEDS=10] [FIRST=0] [quiet|all]
+//     [ESCAPE=default]   (as impnav_trap_escape_rates': default, or progress and/or release)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -69,7 +70,7 @@ std::string describe(const Near& n) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: impnav_trap_escape_diagnose ARM FAMILY [SEEDS=10] [FIRST=0] [quiet]\n");
+    std::fprintf(stderr, "usage: impnav_trap_escape_diagnose ARM FAMILY [SEEDS=10] [FIRST=0] [quiet|all] [default|progress,release]\n");
     return 2;
   }
   const TrapArm arm = makeTrapArm(argv[1]);
@@ -77,6 +78,9 @@ int main(int argc, char** argv) {
   const int seeds = argc > 3 ? std::atoi(argv[3]) : 10;
   const int first = argc > 4 ? std::atoi(argv[4]) : 0;
   const bool quiet = argc > 5 && std::string(argv[5]) == "quiet";
+  const std::string escape = argc > 6 ? argv[6] : "default";
+  const bool by_progress = escape.find("progress") != std::string::npos;
+  const bool attraction = escape.find("release") == std::string::npos;
   std::map<std::string, int> causes;
   int stalls = 0, stalls_limited = 0, stalls_multi_body = 0, stalls_multi_ob = 0, stalls_stop = 0;
   int starts = 0, starts_link = 0, starts_multi_body = 0, starts_stop = 0, ends_free = 0, ends_out = 0;
@@ -85,7 +89,9 @@ int main(int argc, char** argv) {
   for (int seed = first; seed < first + seeds; ++seed) {
     const TrapScene scene = makeTrapScene(arm, family, static_cast<std::uint64_t>(seed));
     if (!scene.valid) continue;
-    const ChainScenario sc = withEscape(scene.scenario, true);
+    ChainScenario sc = withEscape(scene.scenario, true);
+    sc.navigation_stall_by_progress = by_progress;
+    sc.navigation_link_attraction = attraction;
     const Chain& chain = *sc.chain;
     ChainLoop l = makeChainLoop(sc);
     ChainStepRecord rec;
@@ -97,6 +103,8 @@ int main(int argc, char** argv) {
     double s_stop_time = 0.0, s_nav = 0.0;
     int status = 0;
     double last_end = -1e9, slow_near = 0.0;
+    double min_self = 1e9, min_self_t = 0.0;
+    std::string min_self_pair;
     double err_5s_before_end = 0.0, link_time = 0.0;
     int held_body = -1, switches = 0;
     // the stall test's windows in link episodes: a material point of the held body at the window's
@@ -116,6 +124,13 @@ int main(int argc, char** argv) {
       const Near nr = nearOf(chain, l.arm_data, R, l.q);
       const double err = (l.control.x - sc.target.positionAt(t)).norm();
       if (!nr.stops.empty()) s_stop_time += sc.dt;
+      if (l.arm_data.self_clearance < min_self) {
+        min_self = l.arm_data.self_clearance;
+        min_self_t = t;
+        const ShapePair& sp = l.arm_data.closest_self_pair;
+        min_self_pair = chain.shapes[static_cast<std::size_t>(sp.a)].link + "-" +
+                        chain.shapes[static_cast<std::size_t>(sp.b)].link + (nr.stops.empty() ? "" : ", on stop:" + nr.stops);
+      }
       const bool navigating = nv.nav.mode == ControlMode::navigation;
       if (navigating) s_nav += sc.dt;
       if (std::abs(t - (sc.duration - 5.0)) < 0.5 * sc.dt) err_5s_before_end = err;
@@ -236,9 +251,10 @@ int main(int argc, char** argv) {
     }
     std::printf("%s %s %d: %s, error %.3f, episodes %d (%d link), stalls %d (limited %d, >=2 bodies %d, "
                 ">=2 obstacles %d, stop %d), ends free %d / stalled %d, navigating %.1f s, on a stop %.1f s, "
-                "held body switched %d times in %.1f s of link episodes, windows without progress and without a stall %d of %d, error 5 s before the end %.3f, smallest clearance (controller) %.4f\n",
+                "held body switched %d times in %.1f s of link episodes, windows without progress and without a stall %d of %d, error 5 s before the end %.3f, final clearance (controller) %.4f, smallest self %.4f at %.2f s (%s)\n",
                 argv[1], argv[2], seed, cause.c_str(), err, s_starts, s_link, s_stalls, s_limited,
-                s_multi_body, s_multi_ob, s_stop, s_free, s_out, s_nav, s_stop_time, switches, link_time, fooled, windows, err_5s_before_end, l.arm_data.clearance);
+                s_multi_body, s_multi_ob, s_stop, s_free, s_out, s_nav, s_stop_time, switches, link_time, fooled, windows, err_5s_before_end, l.arm_data.clearance, min_self, min_self_t,
+                min_self_pair.c_str());
     if (!quiet)
       for (const std::string& e : log) std::printf("    %s\n", e.c_str());
   }

@@ -16,6 +16,10 @@
 //     ChainScenario::stop_model's default; control/joint_stops.hpp)
 //     [COUPLING=summed]   (summed | stacked: the whole-arm repulsion's
 //     ArmRepulsionParams::coupling, control/arm_repulsion.hpp)
+//     [ESCAPE=default]   (default, or a comma list of:
+//     progress — a stall is also an episode's point without net progress over trap_time
+//     (ArmNavigationParams::stall_by_progress); release — a link episode turns the tool's
+//     attraction off (ArmNavigationParams::link_attraction off))
 //   build/ci/tests/impnav_trap_escape_rates --yaml DIR ARM FAMILY SEED   (the scene as two
 //     scenario files, DIR/<name>_escape.yaml and DIR/<name>_plain.yaml, for `impnav run`)
 #include <algorithm>
@@ -174,11 +178,22 @@ int main(int argc, char** argv) {
   }
   const PairCoupling coupling =
       argc > 8 && std::string(argv[8]) == "stacked" ? PairCoupling::stacked : PairCoupling::summed;
+  bool progress = false, attraction = true;
+  for (const std::string& w : split(argc > 9 ? argv[9] : "default")) {
+    if (w == "progress") progress = true;
+    else if (w == "release") attraction = false;
+    else if (w != "default") {
+      std::fprintf(stderr, "ESCAPE must be default or a list of progress, release; got %s\n", w.c_str());
+      return 2;
+    }
+  }
   const auto withSaturation = [&](ChainScenario s) {
     s.controller.saturation = saturation;
     s.navigation_every_held_link = every;
     s.stop_model = stop_model;
     s.repulsion.coupling = coupling;
+    s.navigation_stall_by_progress = progress;
+    s.navigation_link_attraction = attraction;
     return s;
   };
 

@@ -61,6 +61,13 @@
 // reverses that; a fourth ends the episode. So the four tangent directions are tried once each.
 // Reaching a singularity or a joint limit on the tangent (the impedance's inverse damped, a
 // joint-limit damper acting: the way is not feasible for the arm) counts as a stall at once.
+// With `stall_by_progress` (off by default: docs/trap-escape.md has why) no progress is a stall
+// too: the episode's point — the tool point, or in a link episode the held point taken as a point
+// fixed in its body — moved less than trap_speed × trap_time net over a window of trap_time
+// (windows restart at every start and change of direction). A held point that vibrates round
+// where it is peaks above trap_speed again and again and resets the speed test, not this one.
+// Without `link_attraction` (on by default) a link episode gives the tool a target at rest where
+// it is (only its damping acts), as a tool episode turns the attraction off.
 // The sense is remembered: a new episode on the same obstacle starts with the sense the last one
 // ended with.
 // A trap that recurs at the same place: when a trap is declared with the tool within R of where
@@ -142,6 +149,11 @@ struct ArmNavigationParams {
   int max_episodes = 8;            // episodes started in a run at most
   bool every_held_link = false;    // link episodes: a tangent for every body within R of the
                                    // holder, not only the closest one's
+  bool stall_by_progress = false;  // a stall is also less than trap_speed × trap_time of net
+                                   // motion of the episode's point over trap_time (off by
+                                   // default: docs/trap-escape.md has why)
+  bool link_attraction = true;     // link episodes: the tool's attraction stays on (false: the
+                                   // tool's target is at rest where it is, as in a tool episode)
 };
 
 struct ArmNavigationState {
@@ -163,8 +175,17 @@ struct ArmNavigationState {
   // The step's outputs:
   bool trap_now = false;           // a trap was detected at this step
   Vec3 tool_force = Vec3::Zero();  // tool episodes: Ks Vs/|Vs| [m/s^2]
+  bool tool_target = false;        // the tool's target is x + tool_force / K at rest (a tool
+                                   // episode; a link episode without link_attraction)
   ChainVec tau;                    // link episodes: the link force's torque [N m] (n)
   int held_bodies = 0;             // link episodes: the bodies given a tangent at this step
+  Vec3 held_point = Vec3::Zero();  // link episodes: the held point of this step [m]
+  // The progress window of the stall test: the episode's point at its start (-2: the tool
+  // point; else a body and the point fixed in it), and the time since [s].
+  int window_body = -1;            // -1: no window yet
+  Vec3 window_local = Vec3::Zero();  // in the body's frame [m]
+  Vec3 window_start = Vec3::Zero();  // in the base frame [m]
+  double window_time = 0.0;
   // scratch
   ChainJacobian J;                 // 3 x n
   ChainVec g, Minv_g;              // n

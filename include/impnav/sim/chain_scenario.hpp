@@ -95,6 +95,12 @@ struct ChainScenario {
   // No scenario key (the rates programs set it): the link episode's force on every body within R
   // of the holder (ArmNavigationParams::every_held_link), off by default.
   bool navigation_every_held_link = false;
+  // No scenario key (the rates programs set it): a stall is also an episode's point without net
+  // progress over trap_time (ArmNavigationParams::stall_by_progress), off by default.
+  bool navigation_stall_by_progress = false;
+  // No scenario key (the rates programs set it): a link episode keeps the tool's attraction (ArmNavigationParams::
+  // link_attraction), on by default; off: the tool's target at rest where it is.
+  bool navigation_link_attraction = true;
 
   static ArmRepulsionParams defaultArmRepulsion() {
     ArmRepulsionParams p;
