@@ -30,11 +30,7 @@ using testsupport::pandaReady;
 
 TEST(ChainImpedance, ToolAccelerationIsTheCommandAndTheNullSpaceLeavesItAlone) {
   const Chain arm = loadBundledArm("panda");
-  ChainImpedanceParams p;
-  p.clip = false;
-  p.joint_limit_damping = 0.0;
-  p.nullspace_stiffness = 3.0;
-  p.posture = pandaReady();
+  ChainImpedanceParams p = testsupport::pandaDecouplingGains();
   ChainImpedanceData c = makeChainImpedanceData(arm);
   ChainData plant = makeChainData(arm);
   std::mt19937 rng(4);
@@ -43,7 +39,7 @@ TEST(ChainImpedance, ToolAccelerationIsTheCommandAndTheNullSpaceLeavesItAlone) {
     ChainVec q, qd;
     testsupport::stateNear(pandaReady(), 0.4, 1.0, rng, q, qd);
     ChainTarget target;
-    target.position = Vec3(0.4 + 0.1 * u(rng), 0.1 * u(rng), 0.5 + 0.1 * u(rng));
+    target.position = testsupport::pandaToolPointNear(rng);
     target.velocity = Vec3(u(rng), u(rng), u(rng)) * 0.1;
     chainImpedanceTorque(arm, p, c, q, qd, target);
     ASSERT_EQ(c.lambda2, 0.0) << "not near a singularity";

@@ -190,11 +190,7 @@ void expectCriticalCurves(const PoseRun& r, const char* what, int s) {
 
 TEST(ChainPoseImpedance, PandaToolAccelerationIsTheCommandAndTheProjectorIsConsistent) {
   const Chain arm = loadBundledArm("panda");
-  ChainImpedanceParams p;
-  p.clip = false;
-  p.joint_limit_damping = 0.0;
-  p.nullspace_stiffness = 3.0;
-  p.posture = pandaReady();
+  ChainImpedanceParams p = testsupport::pandaDecouplingGains();
   p.orientation = {6.0, 5.0};
   ChainImpedanceData c = makeChainImpedanceData(arm);
   ChainData plant = makeChainData(arm);
@@ -204,7 +200,7 @@ TEST(ChainPoseImpedance, PandaToolAccelerationIsTheCommandAndTheProjectorIsConsi
     ChainVec q, qd;
     testsupport::stateNear(pandaReady(), 0.4, 1.0, rng, q, qd);
     ChainTarget target;
-    target.position = Vec3(0.4 + 0.1 * u(rng), 0.1 * u(rng), 0.5 + 0.1 * u(rng));
+    target.position = testsupport::pandaToolPointNear(rng);
     target.orientation = ChainOrientationTarget{rotationFromRpy(Vec3(3.0 * u(rng), u(rng), 3.0 * u(rng))),
                                                 Vec3(u(rng), u(rng), u(rng)) * 0.2,
                                                 Vec3(u(rng), u(rng), u(rng)) * 0.5};

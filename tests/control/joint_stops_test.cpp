@@ -68,11 +68,7 @@ void stateOnStops(const Chain& arm, std::mt19937& rng, const std::vector<int>& l
 
 TEST(JointStops, TheLockedImpedanceGivesTheHeldArmTheCommandedToolAcceleration) {
   const Chain arm = loadBundledArm("panda");
-  ChainImpedanceParams p;
-  p.clip = false;
-  p.joint_limit_damping = 0.0;
-  p.nullspace_stiffness = 3.0;
-  p.posture = pandaReady();
+  ChainImpedanceParams p = testsupport::pandaDecouplingGains();
   ChainImpedanceData c = makeChainImpedanceData(arm);
   ChainData plant = makeChainData(arm);
   JointLock lock = makeJointLock(arm.dof);
@@ -90,7 +86,7 @@ TEST(JointStops, TheLockedImpedanceGivesTheHeldArmTheCommandedToolAcceleration) 
     ChainVec q, qd;
     stateOnStops(arm, rng, locked, q, qd);
     ChainTarget target;
-    target.position = Vec3(0.4 + 0.1 * u(rng), 0.1 * u(rng), 0.5 + 0.1 * u(rng));
+    target.position = testsupport::pandaToolPointNear(rng);
     target.velocity = Vec3(u(rng), u(rng), u(rng)) * 0.1;
     chainImpedanceModel(arm, c, q, qd);
     lockJoints(c.model, locked, lock);
@@ -135,7 +131,7 @@ TEST(JointStops, TheLockedPoseTaskGivesTheHeldArmTheCommandedPoseAcceleration) {
     ChainVec q, qd;
     stateOnStops(arm, rng, locked, q, qd);
     ChainTarget target;
-    target.position = Vec3(0.4 + 0.1 * u(rng), 0.1 * u(rng), 0.5 + 0.1 * u(rng));
+    target.position = testsupport::pandaToolPointNear(rng);
     target.orientation = ChainOrientationTarget{
         Eigen::AngleAxisd(0.5 * u(rng), Vec3(u(rng), u(rng), 1.0).normalized()).toRotationMatrix() *
             Eigen::AngleAxisd(3.14159, Vec3::UnitX()).toRotationMatrix(),

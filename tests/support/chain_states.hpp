@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "impnav/control/chain_impedance.hpp"
 #include "impnav/model/chain.hpp"
 
 namespace impnav::testsupport {
@@ -27,6 +28,26 @@ void stateNear(const ChainVec& q0, double spread, double rate, Rng& rng, ChainVe
     q[i] += spread * u(rng);
     qd[i] = rate * u(rng);
   }
+}
+
+// The gains of the Panda decoupling tests: no torque clipping and no joint-limit damper (so the
+// commanded tool acceleration is exactly the plant's), the null space pulling toward
+// pandaReady() at 3 N m/rad.
+inline ChainImpedanceParams pandaDecouplingGains() {
+  ChainImpedanceParams p;
+  p.clip = false;
+  p.joint_limit_damping = 0.0;
+  p.nullspace_stiffness = 3.0;
+  p.posture = pandaReady();
+  return p;
+}
+
+// A tool target point within 0.1 m of (0.4, 0, 0.5) m along each axis, in the Panda's reach
+// about pandaReady() [m]; x, y, z uniform, drawn from rng.
+template <class Rng>
+Vec3 pandaToolPointNear(Rng& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  return Vec3(0.4 + 0.1 * u(rng), 0.1 * u(rng), 0.5 + 0.1 * u(rng));
 }
 
 }  // namespace impnav::testsupport

@@ -61,6 +61,29 @@ Near nearOf(const Chain& chain, const ArmRepulsionData& arm, double range, const
   return n;
 }
 
+// What one run counts; the failing runs' counts are summed.
+struct Counts {
+  // episodes started: all, of a link, with >= 2 bodies within R, with a joint on its stop
+  int starts = 0, link_starts = 0, multi_body_starts = 0, stop_starts = 0;
+  // stalls: all, the arm limited, >= 2 bodies within R, >= 2 obstacles, a joint on its stop
+  int stalls = 0, limited = 0, multi_body = 0, multi_obstacle = 0, stop = 0;
+  int ends_free = 0, ends_stalled = 0;  // episodes ended with the way free / by the stall test
+  // link episodes: the held body switched; trap_time windows, of them without progress and
+  // without a stall ("fooled"); runs with a fooled window
+  int switches = 0, windows = 0, fooled = 0, fooled_runs = 0;
+  double stop_time = 0.0, nav_time = 0.0, link_time = 0.0, time = 0.0;  // [s]
+
+  Counts& operator+=(const Counts& o) {
+    starts += o.starts, link_starts += o.link_starts, multi_body_starts += o.multi_body_starts;
+    stop_starts += o.stop_starts, stalls += o.stalls, limited += o.limited;
+    multi_body += o.multi_body, multi_obstacle += o.multi_obstacle, stop += o.stop;
+    ends_free += o.ends_free, ends_stalled += o.ends_stalled, switches += o.switches;
+    windows += o.windows, fooled += o.fooled, fooled_runs += o.fooled_runs;
+    stop_time += o.stop_time, nav_time += o.nav_time, link_time += o.link_time, time += o.time;
+    return *this;
+  }
+};
+
 std::string describe(const Near& n) {
   return std::to_string(n.bodies) + " bodies/" + std::to_string(n.obstacles) + " obstacles within R" +
          (n.stops.empty() ? "" : ", on stop:" + n.stops);
@@ -82,10 +105,7 @@ int main(int argc, char** argv) {
   const bool by_progress = escape.find("progress") != std::string::npos;
   const bool attraction = escape.find("release") == std::string::npos;
   std::map<std::string, int> causes;
-  int stalls = 0, stalls_limited = 0, stalls_multi_body = 0, stalls_multi_ob = 0, stalls_stop = 0;
-  int starts = 0, starts_link = 0, starts_multi_body = 0, starts_stop = 0, ends_free = 0, ends_out = 0;
-  double stop_time = 0.0, nav_time = 0.0, total_time = 0.0, total_link_time = 0.0;
-  int total_switches = 0, total_fooled = 0, total_windows = 0, runs_fooled = 0;
+  Counts failing;  // summed over the runs that do not reach
   for (int seed = first; seed < first + seeds; ++seed) {
     const TrapScene scene = makeTrapScene(arm, family, static_cast<std::uint64_t>(seed));
     if (!scene.valid) continue;
@@ -98,19 +118,18 @@ int main(int argc, char** argv) {
     const long steps = std::lround(sc.duration / sc.dt);
     const double R = sc.repulsion.obstacles.range;
     std::vector<std::string> log;
-    int s_stalls = 0, s_limited = 0, s_multi_body = 0, s_multi_ob = 0, s_stop = 0, s_starts = 0,
-        s_link = 0, s_multi_start = 0, s_stop_start = 0, s_free = 0, s_out = 0;
-    double s_stop_time = 0.0, s_nav = 0.0;
+    Counts n;
+    n.time = sc.duration;
     int status = 0;
     double last_end = -1e9, slow_near = 0.0;
     double min_self = 1e9, min_self_t = 0.0;
     std::string min_self_pair;
-    double err_5s_before_end = 0.0, link_time = 0.0;
-    int held_body = -1, switches = 0;
+    double err_5s_before_end = 0.0;
+    int held_body = -1;
     // the stall test's windows in link episodes: a material point of the held body at the window's
     // start; after trap_time, its net displacement; "fooled": less than trap_speed x trap_time
     // (no progress) while the speed test declared no stall in the window
-    int window_body = -1, window_reversals = 0, fooled = 0, windows = 0;
+    int window_body = -1, window_reversals = 0;
     double window_t = 0.0;
     Vec3 window_local = Vec3::Zero(), window_p = Vec3::Zero();
     for (long k = 0; k <= steps; ++k) {
@@ -123,7 +142,7 @@ int main(int argc, char** argv) {
       const ArmNavigationState& nv = l.navigation;
       const Near nr = nearOf(chain, l.arm_data, R, l.q);
       const double err = (l.control.x - sc.target.positionAt(t)).norm();
-      if (!nr.stops.empty()) s_stop_time += sc.dt;
+      if (!nr.stops.empty()) n.stop_time += sc.dt;
       if (l.arm_data.self_clearance < min_self) {
         min_self = l.arm_data.self_clearance;
         min_self_t = t;
@@ -132,20 +151,20 @@ int main(int argc, char** argv) {
                         chain.shapes[static_cast<std::size_t>(sp.b)].link + (nr.stops.empty() ? "" : ", on stop:" + nr.stops);
       }
       const bool navigating = nv.nav.mode == ControlMode::navigation;
-      if (navigating) s_nav += sc.dt;
+      if (navigating) n.nav_time += sc.dt;
       if (std::abs(t - (sc.duration - 5.0)) < 0.5 * sc.dt) err_5s_before_end = err;
       if (navigating && nv.kind == ArmTrap::link && nv.shape >= 0) {
-        link_time += sc.dt;
+        n.link_time += sc.dt;
         const int b = chain.shapes[static_cast<std::size_t>(nv.shape)].body;
-        switches += held_body >= 0 && b != held_body;
+        n.switches += held_body >= 0 && b != held_body;
         held_body = b;
         const ChainData& kd = l.control.model;
         const double T = sc.navigation.trap_time;
         if (window_body >= 0 && t - window_t >= T - 0.5 * sc.dt) {
           const auto wb = static_cast<std::size_t>(window_body);
           const Vec3 now = kd.p[wb] + kd.R[wb] * window_local;
-          ++windows;
-          fooled += (now - window_p).norm() < sc.navigation.trap_speed * T && nv.reversals == window_reversals;
+          ++n.windows;
+          n.fooled += (now - window_p).norm() < sc.navigation.trap_speed * T && nv.reversals == window_reversals;
           window_body = -1;
         }
         if (window_body < 0) {
@@ -162,20 +181,20 @@ int main(int argc, char** argv) {
       }
       char buf[256];
       if (nv.nav.episodes > before.nav.episodes) {
-        ++s_starts;
-        s_link += nv.kind == ArmTrap::link;
-        s_multi_start += nr.bodies >= 2;
-        s_stop_start += !nr.stops.empty();
+        ++n.starts;
+        n.link_starts += nv.kind == ArmTrap::link;
+        n.multi_body_starts += nr.bodies >= 2;
+        n.stop_starts += !nr.stops.empty();
         std::snprintf(buf, sizeof buf, "%6.2f start %d %s holder %d%s, error %.3f, %s", t, nv.nav.episodes,
                       toString(nv.kind), nv.obstacle, nv.strict ? " (recurs)" : "", err, describe(nr).c_str());
         log.emplace_back(buf);
       } else if (navigating && nv.reversals > before.reversals) {
-        ++s_stalls;
+        ++n.stalls;
         const bool limited = l.control.singular || l.control.limits_active;
-        s_limited += limited;
-        s_multi_body += nr.bodies >= 2;
-        s_multi_ob += nr.obstacles >= 2;
-        s_stop += !nr.stops.empty();
+        n.limited += limited;
+        n.multi_body += nr.bodies >= 2;
+        n.multi_obstacle += nr.obstacles >= 2;
+        n.stop += !nr.stops.empty();
         std::snprintf(buf, sizeof buf, "%6.2f stall %d%s%s, error %.3f, %s", t, nv.reversals,
                       limited ? " (limited:" : "",
                       limited ? (l.control.singular ? " singular)" : " joint-limit damper)") : "", err,
@@ -184,17 +203,17 @@ int main(int argc, char** argv) {
       }
       if (before.nav.mode == ControlMode::navigation && !navigating) {
         const bool freed = nv.last_freed;
-        s_free += freed;
-        s_out += !freed;
+        n.ends_free += freed;
+        n.ends_stalled += !freed;
         last_end = t;
         // the stall that ended it is not counted by reversals (it stays at 3): count it here
         if (!freed) {
-          ++s_stalls;
+          ++n.stalls;
           const bool limited = l.control.singular || l.control.limits_active;
-          s_limited += limited;
-          s_multi_body += nr.bodies >= 2;
-          s_multi_ob += nr.obstacles >= 2;
-          s_stop += !nr.stops.empty();
+          n.limited += limited;
+          n.multi_body += nr.bodies >= 2;
+          n.multi_obstacle += nr.obstacles >= 2;
+          n.stop += !nr.stops.empty();
         }
         std::snprintf(buf, sizeof buf, "%6.2f end %s, error %.3f, %s", t,
                       freed ? "(way free)" : "(4 tangents stalled)", err, describe(nr).c_str());
@@ -226,34 +245,13 @@ int main(int argc, char** argv) {
     else if (slow_near > 0.5) cause = "trapped";
     else cause = "wandering";
     ++causes[cause];
-    if (cause != "reached") {
-      total_switches += switches;
-      total_fooled += fooled;
-      total_windows += windows;
-      runs_fooled += fooled > 0;
-      total_link_time += link_time;
-    }
-    if (cause != "reached") {
-      stalls += s_stalls;
-      stalls_limited += s_limited;
-      stalls_multi_body += s_multi_body;
-      stalls_multi_ob += s_multi_ob;
-      stalls_stop += s_stop;
-      starts += s_starts;
-      starts_link += s_link;
-      starts_multi_body += s_multi_start;
-      starts_stop += s_stop_start;
-      ends_free += s_free;
-      ends_out += s_out;
-      stop_time += s_stop_time;
-      nav_time += s_nav;
-      total_time += sc.duration;
-    }
+    n.fooled_runs = n.fooled > 0;
+    if (cause != "reached") failing += n;
     std::printf("%s %s %d: %s, error %.3f, episodes %d (%d link), stalls %d (limited %d, >=2 bodies %d, "
                 ">=2 obstacles %d, stop %d), ends free %d / stalled %d, navigating %.1f s, on a stop %.1f s, "
                 "held body switched %d times in %.1f s of link episodes, windows without progress and without a stall %d of %d, error 5 s before the end %.3f, final clearance (controller) %.4f, smallest self %.4f at %.2f s (%s)\n",
-                argv[1], argv[2], seed, cause.c_str(), err, s_starts, s_link, s_stalls, s_limited,
-                s_multi_body, s_multi_ob, s_stop, s_free, s_out, s_nav, s_stop_time, switches, link_time, fooled, windows, err_5s_before_end, l.arm_data.clearance, min_self, min_self_t,
+                argv[1], argv[2], seed, cause.c_str(), err, n.starts, n.link_starts, n.stalls, n.limited,
+                n.multi_body, n.multi_obstacle, n.stop, n.ends_free, n.ends_stalled, n.nav_time, n.stop_time, n.switches, n.link_time, n.fooled, n.windows, err_5s_before_end, l.arm_data.clearance, min_self, min_self_t,
                 min_self_pair.c_str());
     if (!quiet)
       for (const std::string& e : log) std::printf("    %s\n", e.c_str());
@@ -263,11 +261,11 @@ int main(int argc, char** argv) {
   std::printf("\nover the failing runs: episodes %d (link %d, >=2 bodies within R at the start %d, a joint "
               "on its stop %d), ends free %d / stalled %d; stalls %d: arm limited %d, >=2 bodies within R "
               "%d, >=2 obstacles %d, a joint on its stop %d; time navigating %.0f%%, a joint on its stop %.0f%%; the held body switched %.1f times a second in link episodes; trap_time windows of link episodes without progress (the held body's origin moved less than trap_speed x trap_time) and without a stall %d of %d, in %d runs\n",
-              starts, starts_link, starts_multi_body, starts_stop, ends_free, ends_out, stalls,
-              stalls_limited, stalls_multi_body, stalls_multi_ob, stalls_stop,
-              total_time > 0 ? 100.0 * nav_time / total_time : 0.0,
-              total_time > 0 ? 100.0 * stop_time / total_time : 0.0,
-              total_link_time > 0 ? total_switches / total_link_time : 0.0, total_fooled, total_windows,
-              runs_fooled);
+              failing.starts, failing.link_starts, failing.multi_body_starts, failing.stop_starts, failing.ends_free, failing.ends_stalled, failing.stalls,
+              failing.limited, failing.multi_body, failing.multi_obstacle, failing.stop,
+              failing.time > 0 ? 100.0 * failing.nav_time / failing.time : 0.0,
+              failing.time > 0 ? 100.0 * failing.stop_time / failing.time : 0.0,
+              failing.link_time > 0 ? failing.switches / failing.link_time : 0.0, failing.fooled, failing.windows,
+              failing.fooled_runs);
   return 0;
 }
