@@ -64,7 +64,7 @@ struct LowerInverse {
   bool valid = false;
 };
 
-void lowerInverse(const Eigen::LLT<ChainMat>& llt, Eigen::Index n, LowerInverse& inv) {
+void lowerInverse(const ChainCholesky& llt, Eigen::Index n, LowerInverse& inv) {
   const ChainMat& L = llt.matrixLLT();  // lower triangle = L
   inv.n = n;
   std::array<double, kMaxChainJoints> d{};

@@ -45,7 +45,7 @@ namespace impnav {
 struct JointLock {
   int count = 0;                                 // |L|, 0: every joint free
   std::array<bool, kMaxChainJoints> locked{};    // joint i is in L
-  Eigen::LLT<ChainMat> llt;                      // factor of M_c (valid when count > 0)
+  ChainCholesky llt;                             // factor of M_c (valid when count > 0)
   // scratch
   ChainMat Minv, Mc;                             // M⁻¹, M_c (n x n)
   ChainVec qdd;                                  // the free model's q̈ under τ [rad/s^2] (n)
@@ -83,7 +83,7 @@ void removeLocked(const JointLock& lock, Eigen::MatrixBase<Derived>& x) {
 }
 
 // The factor to solve with: M_c's when a joint is locked, else M's own (m.llt).
-inline const Eigen::LLT<ChainMat>& lockedFactor(const ChainData& m, const JointLock* lock) {
+inline const ChainCholesky& lockedFactor(const ChainData& m, const JointLock* lock) {
   return anyLocked(lock) ? lock->llt : m.llt;
 }
 

@@ -26,16 +26,10 @@
 #include <Eigen/Dense>
 
 #include "impnav/core/types.hpp"
+#include "impnav/model/chain_cholesky.hpp"
+#include "impnav/model/chain_types.hpp"
 
 namespace impnav {
-
-inline constexpr int kMaxChainJoints = 8;
-
-// n-vector (joint space), n x n matrix and 3 x n Jacobian with n <= kMaxChainJoints (no heap).
-using ChainVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxChainJoints, 1>;
-using ChainMat =
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxChainJoints, kMaxChainJoints>;
-using ChainJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxChainJoints>;
 
 enum class ChainJointType { revolute, continuous, prismatic };
 
@@ -117,7 +111,7 @@ struct ChainData {
   ChainVec bias;                                 // C(q, q̇) q̇ + G(q) [N m]
   // chainForwardDynamics (chain_forward_dynamics.hpp)
   ChainVec qdd;                                  // M⁻¹ (τ − bias − friction) [rad/s^2]
-  Eigen::LLT<ChainMat> llt;                      // Cholesky factor of M
+  ChainCholesky llt;                             // Cholesky factor of M (chain_cholesky.hpp)
   // scratch of the recursions (body-frame spatial quantities)
   std::array<Vec3, kMaxChainJoints> w{}, v{}, wd{}, vd{}, f{}, n{};
 };
