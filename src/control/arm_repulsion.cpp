@@ -4,6 +4,9 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <type_traits>
+#include <variant>
 
 #include <Eigen/Eigenvalues>
 
@@ -225,14 +228,51 @@ void poseArm(const Chain& chain, const ArmRepulsionModel& model, ArmRepulsionDat
 
 namespace {
 
+// The same numbers, bit for bit (the same kind and the same bits in every field; +0 and −0
+// differ, so the bound made from either is the one of the other).
+template <typename A>
+bool sameBits(const Eigen::MatrixBase<A>& x, const Eigen::MatrixBase<A>& y) {
+  return std::memcmp(x.derived().data(), y.derived().data(),
+                     sizeof(double) * static_cast<std::size_t>(x.size())) == 0;
+}
+bool sameBits(double x, double y) { return std::memcmp(&x, &y, sizeof(double)) == 0; }
+bool sameBits(const geometry::Shape& a, const geometry::Shape& b) {
+  if (a.index() != b.index()) return false;
+  return std::visit(
+      [&b](const auto& x) {
+        using T = std::decay_t<decltype(x)>;
+        const T& y = std::get<T>(b);
+        if constexpr (std::is_same_v<T, geometry::Sphere>)
+          return sameBits(x.center, y.center) && sameBits(x.radius, y.radius);
+        else if constexpr (std::is_same_v<T, geometry::Box>)
+          return sameBits(x.center, y.center) && sameBits(x.size, y.size) &&
+                 sameBits(x.rotation, y.rotation);
+        else if constexpr (std::is_same_v<T, geometry::Capsule>)
+          return sameBits(x.a, y.a) && sameBits(x.b, y.b) && sameBits(x.radius, y.radius);
+        else if constexpr (std::is_same_v<T, geometry::Cylinder>)
+          return sameBits(x.center, y.center) && sameBits(x.axis, y.axis) &&
+                 sameBits(x.height, y.height) && sameBits(x.radius, y.radius);
+        else
+          return sameBits(x.point, y.point) && sameBits(x.normal, y.normal);
+      },
+      a);
+}
+
 void poseObstacles(const ArmRepulsionModel& model, ArmRepulsionData& d,
                    std::span<const geometry::MovingShape> obstacles, double t) {
   if (obstacles.size() > model.max_obstacles)
     throw Error("arm repulsion: more obstacles than the workspace was sized for");
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
-    // a static obstacle is where it was given (shapeAt would add 0 · t)
-    d.obstacles[k] = obstacles[k].velocity.isZero() ? obstacles[k].shape
-                                                    : geometry::shapeAt(obstacles[k], t);
+    // A static obstacle is where it was given (shapeAt would add 0 · t). d.obstacle_bounds[k] is
+    // always boundOf(d.obstacles[k]) (both start as a default sphere and its bound, and only this
+    // function writes them), so a static obstacle still there from the last step, bit for bit,
+    // keeps its bound: the bounds of static obstacles are computed once, not at every step.
+    if (obstacles[k].velocity.isZero()) {
+      if (sameBits(d.obstacles[k], obstacles[k].shape)) continue;
+      d.obstacles[k] = obstacles[k].shape;
+    } else {
+      d.obstacles[k] = geometry::shapeAt(obstacles[k], t);
+    }
     d.obstacle_bounds[k] = geometry::boundOf(d.obstacles[k]);
   }
 }

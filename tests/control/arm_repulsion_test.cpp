@@ -618,6 +618,63 @@ TEST(ArmRepulsion, StackedTorqueIsContinuousAsAPairEntersTheRange) {
   }
 }
 
+// Static obstacles' bounds are made once and kept while the obstacle is the same (poseObstacles):
+// one workspace over steps whose static obstacles move, change kind or trade places (and some
+// stay) gives what a fresh workspace gives at each step, bit for bit.
+TEST(ArmRepulsion, KeptBoundsOfStaticObstaclesFollowTheirChanges) {
+  const Chain arm = loadBundledArm("panda");
+  const ArmRepulsionModel model = makeArmRepulsionModel(arm, 6);
+  ArmRepulsionData kept = makeArmRepulsionData(arm, model);
+  ChainData kin = makeChainData(arm);
+  const ChainVec q = pandaReady();
+  kinematicsAt(arm, kin, q);
+  ArmRepulsionParams p;
+  p.obstacles = {true, 5000.0, 0.3, 10.0};
+  p.self = {true, 5000.0, 0.05, 10.0};
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<MovingShape> obs;
+  for (int k = 0; k < 6; ++k)
+    obs.push_back(obstacleOfKind(k, kin.p[static_cast<std::size_t>(k)] + Vec3(0.1, 0.0, 0.0), 0.0));
+  int changed = 0;
+  for (int step = 0; step < 60; ++step) {
+    if (step > 0) {
+      const auto k = static_cast<std::size_t>(step % 6);
+      switch (step % 4) {
+        case 0: break;  // all stay
+        case 1:         // one moves a little
+          obs[k].shape = geometry::translated(obs[k].shape, Vec3(0.01 * u(rng), 0.01 * u(rng), 0.0));
+          ++changed;
+          break;
+        case 2:  // one becomes another kind
+          obs[k] = obstacleOfKind(step, kin.p[k % 7] + Vec3(0.05 * u(rng), 0.1, 0.0), 0.0);
+          ++changed;
+          break;
+        default:  // two trade places
+          std::swap(obs[k], obs[(k + 1) % 6]);
+          ++changed;
+      }
+      for (MovingShape& o : obs) o.velocity.setZero();
+    }
+    armRepulsionTorque(arm, model, p, kept, kin, ChainVec::Constant(7, 0.2), obs, 0.0);
+    ArmRepulsionData fresh = makeArmRepulsionData(arm, model);
+    armRepulsionTorque(arm, model, p, fresh, kin, ChainVec::Constant(7, 0.2), obs, 0.0);
+    ASSERT_EQ(kept.contact_count, fresh.contact_count) << step;
+    for (int i = 0; i < 7; ++i) EXPECT_EQ(kept.tau[i], fresh.tau[i]) << step;
+    EXPECT_EQ(kept.clearance, fresh.clearance) << step;
+    for (std::size_t k = 0; k < obs.size(); ++k) {
+      const geometry::Bound& a = kept.obstacle_bounds[k];
+      const geometry::Bound b = geometry::boundOf(obs[k].shape);
+      EXPECT_EQ(a.center, b.center) << step << " " << k;
+      EXPECT_EQ(a.radius, b.radius) << step << " " << k;
+      EXPECT_EQ(a.half, b.half) << step << " " << k;
+      EXPECT_EQ(a.box, b.box) << step << " " << k;
+      EXPECT_EQ(a.half_space, b.half_space) << step << " " << k;
+    }
+  }
+  EXPECT_GT(changed, 30);
+}
+
 TEST(ArmRepulsion, AllocatesNothing) {
   const Chain arm = loadBundledArm("panda");
   const ArmRepulsionModel model = makeArmRepulsionModel(arm, 12);
