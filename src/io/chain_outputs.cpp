@@ -206,7 +206,12 @@ nlohmann::ordered_json summaryJson(const ChainScenario& sc, const RunMetrics& m)
                      : nlohmann::ordered_json(nullptr);
   };
   ctrl["repulsion"] = lawJson(sc.repulsion.obstacles);
+  // The whole-arm options (src/io/scenario_chain.cpp parseChainOptions) are written only when
+  // not at their defaults, as before their keys existed.
+  if (sc.repulsion.obstacles.enabled && sc.repulsion.coupling == PairCoupling::stacked)
+    ctrl["repulsion"]["coupling"] = "stacked";
   ctrl["joint_limit_damping"] = c.joint_limit_damping;
+  if (sc.joint_stops && sc.stop_model) ctrl["joint_stops"] = true;
   ctrl["nullspace"] = {{"posture", c.posture.size() == n ? chainVecJson(c.posture)
                                                          : nlohmann::ordered_json(nullptr)},
                        {"stiffness", c.nullspace_stiffness},
@@ -220,9 +225,15 @@ nlohmann::ordered_json summaryJson(const ChainScenario& sc, const RunMetrics& m)
   if (c.saturation == Saturation::rescale)  // (absent for none, as before the key existed here)
     ctrl["saturation"] = "rescale";
   if (sc.hasShapes()) ctrl["self_collision"] = lawJson(sc.repulsion.self);
-  if (sc.navigation.enabled)  // (absent when off, as before the key existed for these arms)
-    ctrl["navigation"] = {{"gain", sc.navigation.gain}, {"trap_speed", sc.navigation.trap_speed},
-                          {"trap_time", sc.navigation.trap_time}};
+  if (sc.navigation.enabled) {  // (absent when off, as before the key existed for these arms)
+    nlohmann::ordered_json nav = {{"gain", sc.navigation.gain},
+                                  {"trap_speed", sc.navigation.trap_speed},
+                                  {"trap_time", sc.navigation.trap_time}};
+    if (sc.navigation_stall_by_progress) nav["stall"] = "progress";
+    if (sc.navigation_every_held_link) nav["held_links"] = "every";
+    if (!sc.navigation_link_attraction) nav["link_attraction"] = false;
+    ctrl["navigation"] = nav;
+  }
   j["controller"] = ctrl;
   j["simulation"] = simulationJson(sc.dt, sc.duration, sc.integrator, sc.record_every);
   j["tolerance"] = sc.tolerance;

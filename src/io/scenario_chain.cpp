@@ -107,6 +107,44 @@ LoadedArm loadArm(const Reader& r, const Map& robot, const std::string& origin) 
   return arm;
 }
 
+// The keys of `controller.repulsion` and `controller.navigation` for an arm from a file: the
+// thesis arms' and the whole-arm options (parseChainOptions).
+const std::vector<std::string_view> kChainRepulsionKeys = {"gain", "range", "damping", "coupling"};
+const std::vector<std::string_view> kChainNavigationKeys = {
+    "gain", "trap_speed", "trap_time", "stall", "held_links", "link_attraction"};
+
+// The whole-arm options the thesis arms do not have, all off by default (docs/scenario-format.md,
+// "Arms from files"; docs/whole-arm.md, docs/trap-escape.md):
+//   controller.joint_stops: true | false       the controller's model has the plant's joint
+//                                              stops (ChainScenario::stop_model)
+//   controller.repulsion.coupling: summed | stacked            (ArmRepulsionParams::coupling)
+//   controller.navigation.stall: speed | progress   (ArmNavigationParams::stall_by_progress)
+//   controller.navigation.held_links: closest | every  (ArmNavigationParams::every_held_link)
+//   controller.navigation.link_attraction: true | false  (ArmNavigationParams::link_attraction)
+void parseChainOptions(const Reader& r, const Map& c, ChainScenario& s) {
+  if (auto v = c.get("joint_stops")) {
+    s.stop_model = r.boolean(*v);
+    if (s.stop_model && !s.joint_stops)
+      r.fail(*v, "needs robot.joint_stops: true (the controller models the plant's joint stops; "
+                 "with robot.joint_stops: false the plant has none)");
+  }
+  if (auto v = c.get("repulsion")) {
+    const Map m(r, *v, kChainRepulsionKeys);
+    if (auto x = m.get("coupling"))
+      s.repulsion.coupling = r.choice(*x, {"summed", "stacked"}) == "stacked"
+                                 ? PairCoupling::stacked
+                                 : PairCoupling::summed;
+  }
+  if (auto v = c.get("navigation")) {
+    const Map m(r, *v, kChainNavigationKeys);
+    if (auto x = m.get("stall"))
+      s.navigation_stall_by_progress = r.choice(*x, {"speed", "progress"}) == "progress";
+    if (auto x = m.get("held_links"))
+      s.navigation_every_held_link = r.choice(*x, {"closest", "every"}) == "every";
+    if (auto x = m.get("link_attraction")) s.navigation_link_attraction = r.boolean(*x);
+  }
+}
+
 // `controller` of an arm from a file: the chain impedance's keys.
 void parseChainController(const Reader& r, const Map& c, const Chain& chain,
                           const std::string& robot, ChainScenario& s) {
@@ -114,7 +152,7 @@ void parseChainController(const Reader& r, const Map& c, const Chain& chain,
   if (auto v = c.get("singularity"))
     r.fail(*v, "not available for arms from files yet (the chain impedance controller has "
                "stiffness, damping, joint_limit_damping, nullspace, orientation, compensation, "
-               "saturation, repulsion, self_collision, navigation)");
+               "saturation, repulsion, self_collision, navigation, joint_stops)");
   // Cartesian Rescaling (the thesis' key): the whole 3-D or 6-D command, its null space and the
   // repulsion scaled together within the joints' effort limits.
   if (auto v = c.get("saturation"))
@@ -128,7 +166,7 @@ void parseChainController(const Reader& r, const Map& c, const Chain& chain,
                           robot));
   };
   if (auto v = c.get("repulsion")) {
-    const Map m(r, *v, {"gain", "range", "damping"});
+    const Map m(r, *v, kChainRepulsionKeys);
     RepulsionParams& law = s.repulsion.obstacles;
     law.enabled = true;
     law.gain = r.number(m.require("gain", "a number >= 0 (Ko)"), Domain::nonnegative);
@@ -140,7 +178,7 @@ void parseChainController(const Reader& r, const Map& c, const Chain& chain,
   // Trap escape (control/arm_navigation.hpp): the thesis arms' keys; it acts inside the range of
   // the obstacle repulsion, so it needs it.
   if (auto v = c.get("navigation")) {
-    s.navigation = parseNavigation(r, *v);
+    s.navigation = parseNavigation(r, Map(r, *v, kChainNavigationKeys));
     if (!shapes) noShapes(*v);
     if (!c.get("repulsion"))
       r.fail(*v, "needs controller.repulsion: a trap is an equilibrium inside an obstacle's "
@@ -198,6 +236,7 @@ void parseChainController(const Reader& r, const Map& c, const Chain& chain,
     if (auto x = m.get("coriolis")) p.coriolis = r.boolean(*x);
     if (auto x = m.get("gravity")) p.gravity = r.boolean(*x);
   }
+  parseChainOptions(r, c, s);
 }
 
 std::string pointIn(const Vec3& x) { return pointText<3>(x); }
@@ -371,7 +410,7 @@ ChainScenario buildChainScenario(const Reader& r, const Map& top, const Map& rob
   if (auto v = top.get("controller")) {
     const Map c(r, *v, {"type", "stiffness", "damping", "repulsion", "joint_limit_damping",
                         "saturation", "navigation", "compensation", "singularity", "nullspace",
-                        "orientation", "self_collision"});
+                        "orientation", "self_collision", "joint_stops"});
     parseChainController(r, c, chain, s.robot, s);
     gains = c.get("orientation");
   }

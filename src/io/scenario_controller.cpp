@@ -3,8 +3,7 @@
 
 namespace impnav::scenario_io {
 
-NavigationParams parseNavigation(const Reader& r, const Value& v) {
-  const Map m(r, v, {"gain", "trap_speed", "trap_time"});
+NavigationParams parseNavigation(const Reader& r, const Map& m) {
   NavigationParams n;
   n.enabled = true;
   n.gain = r.number(m.require("gain", "a number > 0 (Kc / Ks)"), Domain::positive);
@@ -34,7 +33,8 @@ ControllerParams parseController(const Reader& r, const Map& c) {
     if (auto x = m.get("damping")) p.repulsion.damping = r.number(*x, Domain::nonnegative);
   }
 
-  if (auto v = c.get("navigation")) p.navigation = parseNavigation(r, *v);
+  if (auto v = c.get("navigation"))
+    p.navigation = parseNavigation(r, Map(r, *v, {"gain", "trap_speed", "trap_time"}));
 
   if (auto v = c.get("compensation")) {
     const Map m(r, *v, {"inertia", "coriolis", "gravity", "friction"});

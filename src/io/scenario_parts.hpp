@@ -107,8 +107,9 @@ void checkScene(const Reader& r, const Model<N>& model, const Scenario<N>& s, co
 
 // `controller`.
 ControllerParams parseController(const Reader& r, const Map& c);
-// `controller.navigation {gain, trap_speed, trap_time}` (the thesis arms' and the chains').
-NavigationParams parseNavigation(const Reader& r, const Value& v);
+// `controller.navigation {gain, trap_speed, trap_time}` (the thesis arms' and the chains'), from
+// the block's Map (whose allowed keys the caller chose: arms from files have more).
+NavigationParams parseNavigation(const Reader& r, const Map& m);
 
 // `name` (default: the file's stem, which must be a safe folder name) and `description`.
 void parseNaming(const Reader& r, const Map& top, const std::string& origin, std::string& name,

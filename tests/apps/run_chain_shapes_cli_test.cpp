@@ -75,5 +75,41 @@ TEST_P(BadChainShape, ExitsTwoWithOneLineAndWritesNothing) {
 INSTANTIATE_TEST_SUITE_P(RunChainShapes, BadChainShape, ::testing::ValuesIn(badShapes()),
                          [](const auto& p) { return std::string(p.param.name); });
 
+// The whole-arm options' keys (docs/scenario-format.md): a bad value of each exits 2 the same way.
+TEST(RunChainShapes, ABadWholeArmOptionExitsTwoWithOneLineAndWritesNothing) {
+  struct Bad {
+    const char* controller;
+    const char* key;
+    const char* reason;
+  };
+  const Bad cases[] = {
+      {"{joint_stops: maybe}", "controller.joint_stops", "must be true or false"},
+      {"{repulsion: {gain: 3000, range: 0.05, coupling: joint}}", "controller.repulsion.coupling",
+       "must be one of summed | stacked"},
+      {"{repulsion: {gain: 3000, range: 0.05}, navigation: {gain: 1, stall: 2}}",
+       "controller.navigation.stall", "must be one of speed | progress"},
+      {"{repulsion: {gain: 3000, range: 0.05}, navigation: {gain: 1, held_links: both}}",
+       "controller.navigation.held_links", "must be one of closest | every"},
+      {"{repulsion: {gain: 3000, range: 0.05}, navigation: {gain: 1, link_attraction: null}}",
+       "controller.navigation.link_attraction", "must be true or false"},
+  };
+  for (const Bad& c : cases) {
+    SCOPED_TRACE(c.key);
+    const path dir = test::scratchDir();
+    const path file = dir / "options.yaml";
+    test::writeText(file, std::string(kPanda) + "controller: " + c.controller + "\n");
+    const path out = dir / "out";
+    const CliResult r =
+        test::runCli({"run", file.string(), "--out", out.string(), "--no-plots"}, dir);
+    EXPECT_EQ(r.status, 2) << r.err;
+    const std::vector<std::string> lines = test::lines(r.err);
+    ASSERT_EQ(lines.size(), 1u) << r.err;
+    EXPECT_EQ(lines[0].rfind("impnav: error: " + file.string() + ": " + c.key + ": ", 0), 0u)
+        << lines[0];
+    EXPECT_NE(lines[0].find(c.reason), std::string::npos) << lines[0];
+    EXPECT_FALSE(test::fs::exists(out)) << "something was written under --out";
+  }
+}
+
 }  // namespace
 }  // namespace impnav

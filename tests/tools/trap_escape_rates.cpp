@@ -35,6 +35,7 @@
 #include "impnav/bench/trap_families.hpp"
 #include "impnav/sim/chain_simulate.hpp"
 #include "support/fcl_arm_checker.hpp"
+#include "support/trap_scene_yaml.hpp"
 
 using namespace impnav;
 using namespace impnav::bench;
@@ -89,43 +90,6 @@ Judged judge(const ChainScenario& sc, bool fcl) {
   return j;
 }
 
-std::string vec(const Vec3& v) { return fmt::format("[{:.17g}, {:.17g}, {:.17g}]", v.x(), v.y(), v.z()); }
-
-std::string yamlOf(const TrapArm& arm, const ChainScenario& s) {
-  std::string y = fmt::format("# {} (bench/trap_families.hpp), written by impnav_trap_escape_rates --yaml\n",
-                              s.name);
-  std::string home;
-  for (int i = 0; i < s.home.size(); ++i) home += fmt::format("{}{:.17g}", i ? ", " : "", s.home[i]);
-  if (arm.name == "panda" || arm.name == "ur5e")
-    y += fmt::format("name: {}\nrobot: {{model: {}, home: [{}]}}\n", s.name, arm.name, home);
-  else
-    y += fmt::format("name: {}\nrobot: {{file: {}, home: [{}]}}\n", s.name, arm.file, home);
-  y += "start: {joints: [";
-  for (int i = 0; i < s.start_q.size(); ++i) y += fmt::format("{}{:.17g}", i ? ", " : "", s.start_q[i]);
-  y += "]}\n";
-  y += fmt::format("target: {}\nobstacles:\n", vec(s.target.position));
-  for (const ChainObstacle& o : s.obstacles) {
-    if (const auto* b = std::get_if<geometry::Box>(&o.shape.shape)) {
-      const Eigen::Quaterniond q(b->rotation);
-      y += fmt::format("  - {{shape: box, center: {}, size: {}, orientation: {{quaternion: [{:.17g}, "
-                       "{:.17g}, {:.17g}, {:.17g}]}}}}\n",
-                       vec(b->center), vec(b->size), q.w(), q.x(), q.y(), q.z());
-    } else if (const auto* c = std::get_if<geometry::Capsule>(&o.shape.shape)) {
-      y += fmt::format("  - {{shape: capsule, from: {}, to: {}, radius: {:.17g}}}\n", vec(c->a),
-                       vec(c->b), c->radius);
-    }
-  }
-  const RepulsionParams& rp = s.repulsion.obstacles;
-  y += fmt::format("controller:\n  stiffness: {}\n  damping: {}\n  repulsion: {{gain: {}, range: {}, "
-                   "damping: {}}}\n",
-                   s.controller.stiffness, s.controller.damping, rp.gain, rp.range, rp.damping);
-  if (s.navigation.enabled) y += fmt::format("  navigation: {{gain: {}}}\n", s.navigation.gain);
-  y += fmt::format("simulation: {{dt: {}, duration: {}, integrator: euler, record_every: {}}}\n",
-                   s.dt, s.duration, s.record_every);
-  y += fmt::format("success: {{tolerance: {}}}\n", s.tolerance);
-  return y;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -143,7 +107,7 @@ int main(int argc, char** argv) {
     for (bool on : {true, false}) {
       ChainScenario s = withEscape(sc.scenario, on);
       s.name += on ? "_escape" : "_plain";
-      std::ofstream(std::string(argv[2]) + "/" + s.name + ".yaml") << yamlOf(arm, s);
+      std::ofstream(std::string(argv[2]) + "/" + s.name + ".yaml") << testsupport::yamlOfTrapScene(arm, s);
     }
     return 0;
   }
