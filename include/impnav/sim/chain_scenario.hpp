@@ -61,8 +61,8 @@ struct ChainScenario {
   std::string robot_file;
   std::shared_ptr<const Chain> chain;  // the plant and the controller's model (never null)
   bool joint_stops = true;   // `robot.joint_stops`: inelastic stops at the joint limits
-  // No scenario key (the rates programs set it): with joint_stops, the controller's model has them
-  // too: a joint on its stop that the torque pushes outward is locked in the impedance, the
+  // `controller.joint_stops` (true | false; true needs robot.joint_stops): with joint_stops, the
+  // controller's model has them too: a joint on its stop that the torque pushes outward is locked in the impedance, the
   // repulsion and the navigation (control/joint_stops.hpp; docs/trap-escape.md, "Collisions").
   // Off by default.
   bool stop_model = false;
@@ -85,21 +85,23 @@ struct ChainScenario {
   //   repulsion.obstacles = `controller.repulsion {gain, range, damping}` (Ko, R, Bo as for the
   //   thesis arms, acting on every link's collision shapes; enabled when the key is given);
   //   repulsion.self = `controller.self_collision` (true | false | {gain, range, damping}; on by
-  //   default for an arm with collision geometry, with the defaults below).
+  //   default for an arm with collision geometry, with the defaults below);
+  //   repulsion.coupling = `controller.repulsion.coupling` (summed | stacked).
   ArmRepulsionParams repulsion = defaultArmRepulsion();
   // `controller.navigation {gain, trap_speed, trap_time}` (control/arm_navigation.hpp,
   // docs/trap-escape.md): trap escape for the whole arm (enabled when the key is given; it needs
   // controller.repulsion). Traps are detected (trap_detected) with the default trap_speed and
   // trap_time whenever the obstacle repulsion acts, as for the thesis arms.
   NavigationParams navigation;
-  // No scenario key (the rates programs set it): the link episode's force on every body within R
-  // of the holder (ArmNavigationParams::every_held_link), off by default.
+  // `controller.navigation.held_links` (closest | every): every = the link episode's force on
+  // every body within R of the holder (ArmNavigationParams::every_held_link), off by default.
   bool navigation_every_held_link = false;
-  // No scenario key (the rates programs set it): a stall is also an episode's point without net
-  // progress over trap_time (ArmNavigationParams::stall_by_progress), off by default.
+  // `controller.navigation.stall` (speed | progress): progress = a stall is also an episode's point
+  // without net progress over trap_time (ArmNavigationParams::stall_by_progress), off by default.
   bool navigation_stall_by_progress = false;
-  // No scenario key (the rates programs set it): a link episode keeps the tool's attraction (ArmNavigationParams::
-  // link_attraction), on by default; off: the tool's target at rest where it is.
+  // `controller.navigation.link_attraction` (true | false): a link episode keeps the tool's
+  // attraction (ArmNavigationParams::link_attraction), on by default; off: the tool's target at
+  // rest where it is.
   bool navigation_link_attraction = true;
 
   static ArmRepulsionParams defaultArmRepulsion() {
