@@ -145,7 +145,14 @@ int runCommand(const RunCommandOptions& o) {
           r.joint_stop_steps > 0
               ? fmt::format(", joints on their stops in {} steps", r.joint_stop_steps)
               : std::string();
-      fmt::print(stderr, "{}: done, {}{} -> {}\n", name, how, stops, r.dir.string());
+      const std::string speeds =
+          r.joint_speed_limit_steps > 0 && r.max_joint_speed_ratio
+              ? fmt::format(", joint speeds over their limits in {} steps (peak {:.3g} x the "
+                            "limit of {})",
+                            r.joint_speed_limit_steps, *r.max_joint_speed_ratio,
+                            r.max_joint_speed_joint)
+              : std::string();
+      fmt::print(stderr, "{}: done, {}{}{} -> {}\n", name, how, stops, speeds, r.dir.string());
     }
   }
   if (interruptRequested() && finished.size() < scenarios.size())

@@ -239,6 +239,14 @@ nlohmann::ordered_json summaryJson(const ChainScenario& sc, const RunMetrics& m)
   j["tolerance"] = sc.tolerance;
   j["rotation_tolerance"] = sc.rotation_tolerance;
   putLateRunMetrics(j, m);
+  // Only for an arm whose joints have velocity limits (docs/outputs.md): the thesis arms' and
+  // a file's without limits keep their summaries as they were.
+  if (m.max_joint_speed_ratio && m.max_joint_speed_joint >= 0 && m.max_joint_speed_joint < n) {
+    j["max_joint_speed_ratio"] = *m.max_joint_speed_ratio;
+    j["max_joint_speed_joint"] = chain.joints[m.max_joint_speed_joint].name;
+    j["joint_speed_limit_exceeded"] = m.joint_speed_limit_steps > 0;
+    j["joint_speed_limit_steps"] = m.joint_speed_limit_steps;
+  }
   return j;
 }
 

@@ -161,6 +161,15 @@ ChainTrajectoryCsvWriter trajectoryWriter(const ChainScenario& sc, const fs::pat
   return ChainTrajectoryCsvWriter(file, sc);
 }
 
+// The name of joint i of the scenario's arm ("" for a thesis arm, which has no velocity limits).
+template <int N>
+std::string jointName(const Scenario<N>&, int) {
+  return {};
+}
+std::string jointName(const ChainScenario& sc, int i) {
+  return i >= 0 && i < sc.dof() ? sc.chain->joints[static_cast<std::size_t>(i)].name : std::string();
+}
+
 template <class Sc>
 RunOutcome runOne(const Sc& sc, const fs::path& out_root, const RunOptions& options) {
   const fs::path final_dir = out_root / sc.name;
@@ -232,6 +241,9 @@ RunOutcome runOne(const Sc& sc, const fs::path& out_root, const RunOptions& opti
   outcome.time_to_reach = m.time_to_reach;
   outcome.final_error = m.final_error;
   outcome.joint_stop_steps = m.joint_stop_steps;
+  outcome.max_joint_speed_ratio = m.max_joint_speed_ratio;
+  outcome.max_joint_speed_joint = jointName(sc, m.max_joint_speed_joint);
+  outcome.joint_speed_limit_steps = m.joint_speed_limit_steps;
   return outcome;
 }
 

@@ -299,6 +299,32 @@ void chainAdvance(const ChainScenario& sc, ChainLoop& l) {
   }
 }
 
+namespace {
+
+// The joint speeds of one state against the joints' velocity limits (RunMetrics::
+// max_joint_speed_ratio ..); joints without a limit (infinite) are left out.
+void observeJointSpeeds(const Chain& chain, const ChainVec& qd, RunMetrics& m) {
+  double peak = -1.0;
+  int joint = -1;
+  for (int i = 0; i < chain.dof; ++i) {
+    const double limit = chain.joints[i].velocity_limit;
+    if (!std::isfinite(limit)) continue;
+    const double ratio = std::abs(qd[i]) / limit;
+    if (ratio > peak) {
+      peak = ratio;
+      joint = i;
+    }
+  }
+  if (joint < 0) return;
+  if (!m.max_joint_speed_ratio || peak > *m.max_joint_speed_ratio) {
+    m.max_joint_speed_ratio = peak;
+    m.max_joint_speed_joint = joint;
+  }
+  if (peak > 1.0) ++m.joint_speed_limit_steps;
+}
+
+}  // namespace
+
 long recordedRows(const ChainScenario& sc) {
   const long n_steps = stepCount(sc.duration, sc.dt);
   const long every = std::max(1, sc.record_every);
@@ -355,6 +381,7 @@ RunMetrics simulate(const ChainScenario& sc, ChainTrajectorySink& sink, const Si
     }
     for (int b = 0; b < kFlagCount; ++b)
       if (rec.flags & (1u << b)) ++m.flag_steps[static_cast<std::size_t>(b)];
+    observeJointSpeeds(chain, loop.qd, m);
 
     const Vec3& x = rec.x;
     const double err = (x - rec.target).norm();

@@ -2,8 +2,12 @@
 // 18, 19, 20_panda_rescaling.yaml):
 // exit 0, the target reached below the tolerance, the outputs of a run folder with n joints'
 // columns and no non-finite number.
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -115,6 +119,69 @@ TEST(RunChainCli, PandaRescalesItsWhole6DCommandWithinTheEffortLimits) {
   for (std::size_t p = csv.find("rescaled"); p != std::string::npos; p = csv.find("rescaled", p + 1))
     ++rows;
   EXPECT_EQ(rows, rescaled);  // every step is recorded (record_every 1)
+}
+
+// Joint velocity limits through the CLI: a stiff reach of the Panda (K = 100, B = 20) goes beyond
+// the file's velocity limits: summary.json says how far (the peak of max_i |q̇_i| / v_max,i, as
+// trajectory.csv's qd columns have it at every step) and where; the done line says so. The
+// example's gentle reach stays within them and its line says nothing of it.
+TEST(RunChainCli, AReachBeyondTheVelocityLimitsIsReported) {
+  const path dir = test::scratchDir(), out = dir / "out";
+  test::writeText(dir / "fast.yaml",
+                  "robot: {model: panda}\n"
+                  "start: {joints: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]}\n"
+                  "target: [0.45, 0.15, 0.40]\n"
+                  "controller: {stiffness: 100, damping: 20}\n"
+                  "simulation: {dt: 0.002, duration: 1.0}\n");
+  const path gentle = path(IMPNAV_SOURCE_DIR) / "scenarios" / "examples" / "15_panda_reach.yaml";
+  const CliResult r = test::runCli(
+      {"run", (dir / "fast.yaml").string(), gentle.string(), "--out", out.string(), "--no-plots"},
+      dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json s = nlohmann::json::parse(test::readText(out / "fast" / "summary.json"));
+  const double ratio = s["max_joint_speed_ratio"].get<double>();
+  EXPECT_GT(ratio, 1.0);
+  EXPECT_EQ(s["joint_speed_limit_exceeded"], true);
+  EXPECT_GT(s["joint_speed_limit_steps"].get<long>(), 0);
+  const std::string joint = s["max_joint_speed_joint"].get<std::string>();
+  ASSERT_EQ(joint.rfind("panda_joint", 0), 0u) << joint;
+  const int k = std::stoi(joint.substr(11));  // panda_jointK is the K-th joint: column qdK
+  const double limit = k <= 4 ? 2.175 : 2.61;  // robots/panda.urdf
+  // the recorded rows' peak |qdK| / limit
+  const std::string csv = test::readText(out / "fast" / "trajectory.csv");
+  const std::vector<std::string> rows = test::lines(csv);
+  std::size_t column = 0;
+  {
+    std::size_t at = 0, c = 0;
+    const std::string& header = rows[0];
+    while (at != std::string::npos) {
+      const std::size_t next = header.find(',', at);
+      if (header.substr(at, next == std::string::npos ? next : next - at) == "qd" + std::to_string(k))
+        column = c;
+      at = next == std::string::npos ? next : next + 1;
+      ++c;
+    }
+  }
+  ASSERT_GT(column, 0u);
+  double peak = 0.0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    std::size_t at = 0;
+    for (std::size_t c = 0; c < column; ++c) at = rows[i].find(',', at) + 1;
+    peak = std::max(peak, std::abs(std::stod(rows[i].substr(at))) / limit);
+  }
+  EXPECT_NEAR(ratio, peak, 1e-12 * peak);
+  EXPECT_NE(r.err.find("fast: done, "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(fmt::format("joint speeds over their limits in {} steps",
+                                   s["joint_speed_limit_steps"].get<long>())),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("limit of " + joint), std::string::npos) << r.err;
+  const nlohmann::json g =
+      nlohmann::json::parse(test::readText(out / "15_panda_reach" / "summary.json"));
+  EXPECT_LT(g["max_joint_speed_ratio"].get<double>(), 1.0);
+  EXPECT_EQ(g["joint_speed_limit_steps"], 0);
+  const std::string gentle_line = r.err.substr(r.err.find("15_panda_reach: done"));
+  EXPECT_EQ(gentle_line.substr(0, gentle_line.find('\n')).find("joint speeds"), std::string::npos);
 }
 
 }  // namespace

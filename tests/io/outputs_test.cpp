@@ -8,6 +8,7 @@
 #include "impnav/io/outputs.hpp"
 #include "impnav/io/scenario.hpp"
 #include "impnav/sim/chain_simulate.hpp"
+#include "impnav/sim/simulate.hpp"
 
 namespace impnav {
 namespace {
@@ -33,6 +34,34 @@ TEST(Outputs, TrajectorySizeEstimateOfArmsFromFilesCoversThePoseColumns) {
                 static_cast<double>(csv.size())) << name;
     }
   }
+}
+
+// The joint-speed fields of summary.json (docs/outputs.md): written for an arm from a file whose
+// joints have velocity limits, with the joint's name from the file; absent for a thesis arm.
+TEST(Outputs, JointSpeedFieldsOnlyForArmsWithVelocityLimits) {
+  const fs::path examples = fs::path(IMPNAV_SOURCE_DIR) / "scenarios" / "examples";
+  const ChainScenario panda =
+      std::get<ChainScenario>(loadScenario(examples / "15_panda_reach.yaml"));
+  RunMetrics m;
+  m.max_joint_speed_ratio = 1.25;
+  m.max_joint_speed_joint = 3;
+  m.joint_speed_limit_steps = 17;
+  const nlohmann::ordered_json j = summaryJson(panda, m);
+  EXPECT_EQ(j["max_joint_speed_ratio"], 1.25);
+  EXPECT_EQ(j["max_joint_speed_joint"], "panda_joint4");
+  EXPECT_EQ(j["joint_speed_limit_exceeded"], true);
+  EXPECT_EQ(j["joint_speed_limit_steps"], 17);
+  m.max_joint_speed_ratio = 0.5;
+  m.joint_speed_limit_steps = 0;
+  EXPECT_EQ(summaryJson(panda, m)["joint_speed_limit_exceeded"], false);
+  // without velocity limits the run leaves the ratio unset: no fields
+  EXPECT_FALSE(summaryJson(panda, RunMetrics{}).contains("max_joint_speed_ratio"));
+  const Scenario<3> thesis =
+      std::get<Scenario<3>>(loadScenario(examples / "04_obstacle_repulsion.yaml"));
+  const nlohmann::ordered_json t = summaryJson(thesis, simulate(thesis));
+  for (const char* key : {"max_joint_speed_ratio", "max_joint_speed_joint",
+                          "joint_speed_limit_exceeded", "joint_speed_limit_steps"})
+    EXPECT_FALSE(t.contains(key)) << key;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <filesystem>
 #include <fstream>
@@ -93,6 +94,83 @@ TEST(ChainSimulate, ToolFollowsTheDecoupledLaw) {
   // (measured: 1.05 mm at 2 ms, 0.52 mm at 1 ms, of a 0.26 m move).
   EXPECT_LT(coarse, 0.01 * (pandaScene().target.position - pandaScene().start_x).norm());
   EXPECT_NEAR(coarse / fine, 2.0, 0.2);  // first order in dt
+}
+
+// The peak of max_i |q̇_i| / v_max,i over the recorded rows (every step recorded), its joint, and
+// the rows above 1: what RunMetrics::max_joint_speed_ratio, max_joint_speed_joint and
+// joint_speed_limit_steps must be, computed here from the trajectory alone.
+struct SpeedsOfRows {
+  double peak = -1.0;
+  int joint = -1;
+  long above = 0;
+};
+SpeedsOfRows speedsOfRows(const ChainSimResult& r, const Chain& chain) {
+  SpeedsOfRows out;
+  for (const ChainStepRecord& row : r.records) {
+    double row_peak = -1.0;
+    for (int i = 0; i < chain.dof; ++i) {
+      const double ratio = std::abs(row.qd[i]) / chain.joints[i].velocity_limit;
+      if (ratio > row_peak) row_peak = ratio;
+      if (ratio > out.peak) {
+        out.peak = ratio;
+        out.joint = i;
+      }
+    }
+    out.above += row_peak > 1.0;
+  }
+  return out;
+}
+
+// Joint velocity limits (the bundled Panda's file: 2.175 rad/s for joints 1-4, 2.61 for 5-7).
+// The gentle reach (K = 9, B = 6) stays below every limit; a stiff one (K = 100, B = 20, the same
+// target) goes beyond them: the run reports the peak ratio > 1, the joint it was at, and the
+// steps above 1, exactly as the recorded trajectory has them. An arm whose file gives joint 6 a
+// limit of 1 mrad/s has joint 6 reported.
+TEST(ChainSimulate, JointSpeedsAreJudgedAgainstTheFilesVelocityLimits) {
+  ChainScenario gentle = pandaScene();
+  const ChainSimResult g = simulate(gentle);
+  ASSERT_EQ(static_cast<long>(g.records.size()), g.metrics.steps + 1);  // every step recorded
+  ASSERT_TRUE(g.metrics.max_joint_speed_ratio);
+  const SpeedsOfRows gr = speedsOfRows(g, *gentle.chain);
+  EXPECT_EQ(*g.metrics.max_joint_speed_ratio, gr.peak);
+  EXPECT_EQ(g.metrics.max_joint_speed_joint, gr.joint);
+  EXPECT_GT(gr.peak, 0.05);
+  EXPECT_LT(gr.peak, 1.0);
+  EXPECT_EQ(g.metrics.joint_speed_limit_steps, 0);
+
+  ChainScenario stiff = pandaScene();
+  stiff.controller.stiffness = 100.0;
+  stiff.controller.damping = 20.0;
+  stiff.duration = 1.0;
+  const ChainSimResult r = simulate(stiff);
+  ASSERT_EQ(r.metrics.status, 0);
+  ASSERT_TRUE(r.metrics.max_joint_speed_ratio);
+  const SpeedsOfRows sr = speedsOfRows(r, *stiff.chain);
+  std::printf("stiff reach: peak |qd_i|/v_max,i %.3f at joint %d, %ld steps above 1\n", sr.peak,
+              sr.joint + 1, sr.above);
+  EXPECT_GT(*r.metrics.max_joint_speed_ratio, 1.0);
+  EXPECT_EQ(*r.metrics.max_joint_speed_ratio, sr.peak);
+  EXPECT_EQ(r.metrics.max_joint_speed_joint, sr.joint);
+  EXPECT_EQ(r.metrics.joint_speed_limit_steps, sr.above);
+  EXPECT_GT(sr.above, 0);
+
+  Chain slow6 = *gentle.chain;
+  slow6.joints[5].velocity_limit = 1e-3;
+  ChainScenario s6 = gentle;
+  s6.chain = std::make_shared<const Chain>(slow6);
+  const ChainSimResult r6 = simulate(s6);
+  EXPECT_EQ(r6.metrics.max_joint_speed_joint, 5);
+  EXPECT_GT(*r6.metrics.max_joint_speed_ratio, 1.0);
+  EXPECT_EQ(*r6.metrics.max_joint_speed_ratio, speedsOfRows(r6, slow6).peak);
+
+  // no velocity limits at all: nothing to judge
+  Chain unlimited = *gentle.chain;
+  for (ChainJoint& j : unlimited.joints) j.velocity_limit = std::numeric_limits<double>::infinity();
+  ChainScenario su = gentle;
+  su.chain = std::make_shared<const Chain>(unlimited);
+  const ChainSimResult ru = simulate(su);
+  EXPECT_FALSE(ru.metrics.max_joint_speed_ratio);
+  EXPECT_EQ(ru.metrics.joint_speed_limit_steps, 0);
 }
 
 TEST(ChainSimulate, ABlowUpIsStatus3WithAReasonAndNoNonFiniteRow) {

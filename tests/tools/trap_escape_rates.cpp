@@ -60,6 +60,8 @@ struct Judged {
   double navigation_time = 0.0;
   double max_rot_nav = 0.0;
   int status = 0;
+  double speed_ratio = 0.0;      // peak max_i |q̇_i| / v_max,i (RunMetrics::max_joint_speed_ratio)
+  long speed_steps = 0;          // steps above the velocity limits
 };
 
 Judged judge(const ChainScenario& sc, bool fcl) {
@@ -70,6 +72,8 @@ Judged judge(const ChainScenario& sc, bool fcl) {
   j.reached = r.metrics.status == 0 && r.metrics.final_error <= sc.tolerance;
   j.trap = r.metrics.trap_detected;
   j.navigation_time = r.metrics.navigation_time;
+  j.speed_ratio = r.metrics.max_joint_speed_ratio.value_or(0.0);
+  j.speed_steps = r.metrics.joint_speed_limit_steps;
   j.clearance = j.self = 1e9;
   if (!fcl) return j;
   const std::vector<geometry::MovingShape> obstacles = movingShapes(sc.obstacles);
@@ -163,13 +167,15 @@ int main(int argc, char** argv) {
 
   std::printf("| arm | family | scenes | without escape: trapped (detected, not reached) | "
               "with: reached untouched | with: reached | with: collided (FCL) | "
-              "median navigation time [s] | min clearance with [m] |\n"
-              "|---|---|---|---|---|---|---|---|---|\n");
+              "median navigation time [s] | min clearance with [m] | "
+              "with: over the joint velocity limits (peak max |qd_i|/v_max,i) |\n"
+              "|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<std::string> failures;
   for (const std::string& name : arms) {
     const TrapArm arm = makeTrapArm(name);
     for (TrapFamily f : families) {
-      int made = 0, trapped = 0, ok = 0, reached = 0, collided = 0;
+      int made = 0, trapped = 0, ok = 0, reached = 0, collided = 0, over_speed = 0;
+      double peak_speed = 0.0;
       std::vector<double> nav_times;
       double min_clear = 1e9;
       for (int seed = first; seed < first + seeds; ++seed) {
@@ -188,6 +194,8 @@ int main(int argc, char** argv) {
         reached += esc.reached;
         collided += !clear;
         ok += esc.reached && clear;
+        over_speed += esc.speed_steps > 0;
+        peak_speed = std::max(peak_speed, esc.speed_ratio);
         min_clear = std::min(min_clear, esc.clearance);
         nav_times.push_back(esc.navigation_time);
         if (!was_trapped || !(esc.reached && clear))
@@ -201,9 +209,10 @@ int main(int argc, char** argv) {
               esc.status ? fmt::format(", status {}", esc.status) : ""));
       }
       std::sort(nav_times.begin(), nav_times.end());
-      std::printf("| %s | %s | %d | %d | %d | %d | %d | %.1f | %.4f |\n", name.c_str(), toString(f),
-                  made, trapped, ok, reached, collided,
-                  nav_times.empty() ? 0.0 : nav_times[nav_times.size() / 2], min_clear);
+      std::printf("| %s | %s | %d | %d | %d | %d | %d | %.1f | %.4f | %d (%.2f) |\n", name.c_str(),
+                  toString(f), made, trapped, ok, reached, collided,
+                  nav_times.empty() ? 0.0 : nav_times[nav_times.size() / 2], min_clear,
+                  over_speed, peak_speed);
       std::fflush(stdout);
     }
   }

@@ -51,6 +51,11 @@ struct RunOutcome {
   std::optional<double> time_to_reach;  // [s]
   double final_error = 0.0;         // [m]
   long joint_stop_steps = 0;        // steps after which a joint was on its mechanical stop
+  // Arms from files with joint velocity limits (RunMetrics::max_joint_speed_ratio ..): the peak
+  // of max_i |q̇_i| / v_max,i, its joint's name, and the steps above 1.
+  std::optional<double> max_joint_speed_ratio;
+  std::string max_joint_speed_joint;
+  long joint_speed_limit_steps = 0;
   // What was tidied up in DIR before the run: temporary folders left by impnav processes that
   // no longer run (removed), an earlier run such a process had moved aside (restored).
   std::vector<std::string> notes;

@@ -67,6 +67,13 @@ struct RunMetrics {
   bool stopped = false;                  // ended early by SimOptions::stop (not a result)
   long joint_stop_steps = 0;             // steps after which a joint was on its stop (not in
                                          // summary.json: the console line says it)
+  // Arms from files whose joints have velocity limits (ChainJoint::velocity_limit, the file's
+  // <limit velocity>; unset without any): the peak over every step of max_i |q̇_i| / v_max,i [-],
+  // the joint where it was (index into the chain's joints), and the steps where it was above 1
+  // (a real arm would refuse them: a Franka aborts on a velocity violation).
+  std::optional<double> max_joint_speed_ratio;
+  int max_joint_speed_joint = -1;
+  long joint_speed_limit_steps = 0;
 };
 
 template <int N>
