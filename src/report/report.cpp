@@ -82,6 +82,16 @@ std::string seconds(std::optional<double> s) {
   return s ? fmt::format("{:.3g} s", *s) : std::string("—");
 }
 
+// summary.json's max_joint_speed_ratio and its joint: "2.06 x (panda_joint5)".
+std::string jointSpeedPeak(const json& s) {
+  const auto r = num(s, "max_joint_speed_ratio");
+  if (!r) return "—";
+  const auto it = s.find("max_joint_speed_joint");
+  return it != s.end() && it->is_string()
+             ? fmt::format("{:.3g} x ({})", *r, it->get<std::string>())
+             : fmt::format("{:.3g} x", *r);
+}
+
 std::string numbers(const json& s, const char* key, const char* unit) {
   const auto it = s.find(key);
   if (it == s.end() || !it->is_array()) return "—";
@@ -150,6 +160,8 @@ std::string measured(const RunInfo& r) {
   if (auto e = num(s, "max_tracking_error_last_period"))
     parts.push_back(fmt::format("tracking error {}", mm(e)));
   if (auto x = flag(s, "torque_limit_exceeded"); x && *x) parts.push_back("a torque limit was hit");
+  if (auto x = flag(s, "joint_speed_limit_exceeded"); x && *x)
+    parts.push_back(fmt::format("joint speeds over their limits (peak {})", jointSpeedPeak(s)));
   return fmt::format("{}", fmt::join(parts, "; "));
 }
 
@@ -179,6 +191,11 @@ void runTable(std::string& h, const RunInfo& r) {
   cell("a limit commanded past", yesNo(flag(s, "torque_limit_exceeded")));
   if (auto x = num(s, "max_joint_limit_excursion"))
     cell("joint-limit excursion", fmt::format("{:.3g} rad", *x));
+  if (num(s, "max_joint_speed_ratio")) {  // arms from files with joint velocity limits
+    cell("peak joint speed / its limit", jointSpeedPeak(s));
+    if (auto st = num(s, "joint_speed_limit_steps"))
+      cell("steps over a velocity limit", fmt::format("{:.0f}", *st));
+  }
   cell("trap detected", yesNo(flag(s, "trap_detected")));
   cell("navigation time", seconds(num(s, "navigation_time")));
   if (auto st = num(s, "steps")) cell("steps", fmt::format("{:.0f}", *st));

@@ -227,5 +227,30 @@ TEST(Report, ShowsTheFinalRotationErrorOfAPoseRun) {
   EXPECT_EQ(html.find("<span>final rotation error</span>"), at);
 }
 
+// A run over its joint velocity limits (summary.json max_joint_speed_ratio ..): its one-line
+// summary and its table say so; a run without the fields (a thesis arm) shows neither.
+TEST(Report, ShowsTheJointSpeedsOfARunOverItsVelocityLimits) {
+  const fs::path root = fs::path(IMPNAV_TEST_TMP) / "report_joint_speeds";
+  const fs::path runs = makeRuns(root);
+  nlohmann::json j = nlohmann::json::parse(slurp(runs / "sphere" / "summary.json"));
+  j["max_joint_speed_ratio"] = 2.0617;
+  j["max_joint_speed_joint"] = "panda_joint5";
+  j["joint_speed_limit_exceeded"] = true;
+  j["joint_speed_limit_steps"] = 288;
+  std::ofstream(runs / "sphere" / "summary.json") << j.dump(2);
+  const Manifest m = parseManifest(kManifest, "test-figures.yaml");
+  ReportOptions o;
+  o.draw_overlays = false;
+  writeReport(m, runs, root / "report", o);
+  const std::string html = slurp(root / "report" / "index.html");
+  EXPECT_NE(html.find("joint speeds over their limits (peak 2.06 x (panda_joint5))"),
+            std::string::npos);
+  const std::string cell = "<span>peak joint speed / its limit</span><b>2.06 x (panda_joint5)</b>";
+  const auto at = html.find(cell);
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_EQ(html.find("<span>peak joint speed / its limit</span>", at + 1), std::string::npos);
+  EXPECT_NE(html.find("<span>steps over a velocity limit</span><b>288</b>"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace impnav
