@@ -97,7 +97,8 @@ std::string Sweep::Impl::runsCsvHeader() const {
   fmt::format_to(out, ",status,error,success,reached,time_to_reach,final_error,min_clearance,"
                       "collided,trap,trap_detected,stuck,navigation_time,max_path_deviation,"
                       "path_length,torque_limit_exceeded,max_joint_limit_excursion,steps");
-  fmt::format_to(out, "{}\n", chain ? ",final_rotation_error" : "");
+  fmt::format_to(out, "{}\n",
+                 chain ? ",final_rotation_error,max_joint_speed_ratio,joint_speed_limit_steps" : "");
   return fmt::to_string(buf);
 }
 
@@ -120,7 +121,7 @@ void Sweep::Impl::appendRunsCsvRow(fmt::memory_buffer& buf, std::size_t i,
   }
   fmt::format_to(out, ",{},{}", o.status, csvField(o.error));
   if (!ran) {
-    fmt::format_to(out, ",,,,,,,,,,,,,,,{}\n", chain ? "," : "");
+    fmt::format_to(out, ",,,,,,,,,,,,,,,{}\n", chain ? ",,," : "");
     return;
   }
   const RunMetrics& m = o.metrics;
@@ -131,7 +132,10 @@ void Sweep::Impl::appendRunsCsvRow(fmt::memory_buffer& buf, std::size_t i,
                  num(m.path_length), flag(m.torque_limit_exceeded),
                  num(m.max_joint_limit_excursion), m.steps);
   // Arms from files: the pose's rotation error (empty without target.orientation).
-  if (chain) fmt::format_to(out, ",{}", opt(m.final_rotation_error));
+  // And the joint speeds against the file's velocity limits (empty without limits, or not run).
+  if (chain)
+    fmt::format_to(out, ",{},{},{}", opt(m.final_rotation_error), opt(m.max_joint_speed_ratio),
+                   m.max_joint_speed_ratio ? fmt::format("{}", m.joint_speed_limit_steps) : "");
   fmt::format_to(out, "\n");
 }
 

@@ -176,8 +176,13 @@ TEST(SweepChain, PandaRunsAreTheirScenariosSimulationsForAnyThreadCount) {
   const auto rows = parseCsv(csv);
   ASSERT_EQ(rows.size(), 17u);
   const auto& h = rows[0];
-  EXPECT_EQ(h.back(), "final_rotation_error");  // arms from files only
-  EXPECT_EQ(csvOf(kSmall, 1).find("final_rotation_error"), std::string::npos);
+  // arms from files only: the last columns
+  ASSERT_GE(h.size(), 3u);
+  EXPECT_EQ(h[h.size() - 3], "final_rotation_error");
+  EXPECT_EQ(h[h.size() - 2], "max_joint_speed_ratio");
+  EXPECT_EQ(h.back(), "joint_speed_limit_steps");
+  for (const char* col : {"final_rotation_error", "max_joint_speed_ratio", "joint_speed_limit_steps"})
+    EXPECT_EQ(csvOf(kSmall, 1).find(col), std::string::npos) << col;
   int valid = 0, pose = 0;
   for (std::size_t i = 0; i < r.outcomes.size(); ++i) {
     const SweepOutcome& o = r.outcomes[i];
@@ -189,6 +194,7 @@ TEST(SweepChain, PandaRunsAreTheirScenariosSimulationsForAnyThreadCount) {
       EXPECT_EQ(o.error.rfind("start: ", 0), 0u) << o.error;
       EXPECT_EQ(row[column(h, "reached")], "");
       EXPECT_EQ(row[column(h, "final_rotation_error")], "");
+      EXPECT_EQ(row[column(h, "max_joint_speed_ratio")], "");
       continue;
     }
     ++valid;
@@ -200,6 +206,11 @@ TEST(SweepChain, PandaRunsAreTheirScenariosSimulationsForAnyThreadCount) {
     EXPECT_EQ(o.metrics.path_length, direct.metrics.path_length) << i;
     EXPECT_EQ(o.metrics.steps, direct.metrics.steps) << i;
     EXPECT_EQ(o.metrics.final_rotation_error, direct.metrics.final_rotation_error) << i;
+    ASSERT_TRUE(direct.metrics.max_joint_speed_ratio) << i;  // the Panda's file has the limits
+    EXPECT_EQ(row[column(h, "max_joint_speed_ratio")],
+              fmt::format("{}", *direct.metrics.max_joint_speed_ratio)) << i;
+    EXPECT_EQ(row[column(h, "joint_speed_limit_steps")],
+              fmt::format("{}", direct.metrics.joint_speed_limit_steps)) << i;
     EXPECT_EQ(row[column(h, "target_x")], fmt::format("{}", sc.target.position.x()));
     EXPECT_EQ(row[column(h, "start_z")], fmt::format("{}", sc.start_x.z()));
     const bool is_pose = s.variants()[s.variantOf(i)] == "pose";

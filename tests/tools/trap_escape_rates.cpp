@@ -4,7 +4,9 @@
 // a trap was detected and the tool did not reach its target. With: "reached untouched" = the
 // final error within the tolerance and the independent FCL checker (tests/support/
 // fcl_arm_checker.hpp) finds every link–obstacle and self-pair distance positive on every recorded
-// posture (every 5th step, 100 Hz). Every failure is listed with its seed and why.
+// posture (every 5th step, 100 Hz). Every failure is listed with its seed and why. The last
+// column: the runs with the escape whose joints went beyond the file's velocity limits at some
+// step (RunMetrics::joint_speed_limit_steps > 0), and the family's largest max_i |q̇_i| / v_max,i.
 //
 //   cmake --build --preset ci --target impnav_trap_escape_rates
 //   build/ci/tests/impnav_trap_escape_rates [SEEDS=50] [FIRST=0] [ARMS=panda,elbow3 | panda,ur5e,elbow3]
