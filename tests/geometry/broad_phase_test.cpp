@@ -131,6 +131,37 @@ TEST(BroadPhase, NeverSkipsAPairWithinRange) {
   EXPECT_GT(skipped, total / 2);
 }
 
+// capsulesMayBeWithin decides some pairs by their centres' distance instead of the capsule
+// test's segment–segment distance: on random pairs (close enough that most reach the capsule
+// stage, many of them through the centres) its answer is the capsule test's.
+TEST(BroadPhase, CentresShortcutGivesTheCapsuleTestsAnswer) {
+  ShapeSampler rnd(impnav::testsupport::testSeed() + 2);
+  int shortcut = 0, staged = 0;
+  for (int k = 0; k < 40000; ++k) {
+    const Shape sa = rnd.shape(static_cast<ShapeKind>(k % 4), 0.15);
+    const Shape sb = rnd.shape(static_cast<ShapeKind>((k / 4) % 4), 0.15);
+    const Bound a = boundOf(sa), b = boundOf(sb);
+    const double range = rnd.uniform(0.0, 0.1);
+    if (!spheresMayBeWithin(a, b, range)) continue;
+    // the stages without the shortcut
+    bool expected = true;
+    if (b.box || a.box)
+      expected = (b.box ? slabBoundDistance(a, b) : slabBoundDistance(b, a)) <= range + kBoundSlack;
+    const bool slabs_pass = expected;
+    if (expected && (a.segment || b.segment))
+      expected = capsuleBoundDistance(a, b) <= range + kBoundSlack;
+    EXPECT_EQ(capsulesMayBeWithin(a, b, range), expected) << "#" << k;
+    const double reach = range + (a.segment ? a.core_radius : a.radius) +
+                         (b.segment ? b.core_radius : b.radius);
+    if (slabs_pass && (a.segment || b.segment)) {
+      ++staged;
+      if ((a.center - b.center).norm() <= reach) ++shortcut;
+    }
+  }
+  EXPECT_GT(shortcut, staged / 5) << shortcut << " of " << staged;
+  EXPECT_LT(shortcut, staged) << shortcut << " of " << staged;
+}
+
 TEST(BroadPhase, ReportsHowManyPairsWhenTheBufferIsShortAndAllocatesNothing) {
   std::vector<Bound> links(3), obstacles(4);  // all at the origin, radius 0: all within range
   std::vector<CandidatePair> out(5);

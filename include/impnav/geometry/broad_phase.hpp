@@ -94,7 +94,10 @@ inline bool spheresMayBeWithin(const Bound& a, const Bound& b, double range) {
 
 // The stages after the spheres' (for a pair that passed spheresMayBeWithin): a half-space's
 // exact bound; else the slab test when either is a box; then the capsule test when a bound is
-// elongated (capsuleBoundDistance).
+// elongated (capsuleBoundDistance). The capsule test is decided without its segment–segment
+// distance when the centres are within R of each other plus the core radii: the centres lie on
+// the bounding segments, so the capsules are at most that far apart and the test would pass
+// (its answer is the same; it costs a squared norm instead of ~15 ns).
 inline bool capsulesMayBeWithin(const Bound& a, const Bound& b, double range) {
   if (a.half_space || b.half_space) {
     if (boundDistance(a, b) > range) return false;
@@ -102,7 +105,13 @@ inline bool capsulesMayBeWithin(const Bound& a, const Bound& b, double range) {
     if ((b.box ? slabBoundDistance(a, b) : slabBoundDistance(b, a)) > range + kBoundSlack)
       return false;
   }
-  return !(a.segment || b.segment) || capsuleBoundDistance(a, b) <= range + kBoundSlack;
+  if (!(a.segment || b.segment)) return true;
+  if (!(a.half_space || b.half_space)) {
+    const double reach = range + (a.segment ? a.core_radius : a.radius) +
+                         (b.segment ? b.core_radius : b.radius);
+    if (reach >= 0.0 && (a.center - b.center).squaredNorm() <= reach * reach) return true;
+  }
+  return capsuleBoundDistance(a, b) <= range + kBoundSlack;
 }
 
 // false only if the shapes in the bounds are certainly farther apart than range [m]. Costs a
