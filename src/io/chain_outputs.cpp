@@ -225,6 +225,8 @@ nlohmann::ordered_json summaryJson(const ChainScenario& sc, const RunMetrics& m)
   if (c.saturation == Saturation::rescale)  // (absent for none, as before the key existed here)
     ctrl["saturation"] = "rescale";
   if (sc.hasShapes()) ctrl["self_collision"] = lawJson(sc.repulsion.self);
+  if (sc.joint_limit_repulsion.enabled)  // (absent when off, as before the key existed)
+    ctrl["joint_limit_repulsion"] = lawJson(sc.joint_limit_repulsion);
   if (sc.navigation.enabled) {  // (absent when off, as before the key existed for these arms)
     nlohmann::ordered_json nav = {{"gain", sc.navigation.gain},
                                   {"trap_speed", sc.navigation.trap_speed},

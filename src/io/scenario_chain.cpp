@@ -152,7 +152,8 @@ void parseChainController(const Reader& r, const Map& c, const Chain& chain,
   if (auto v = c.get("singularity"))
     r.fail(*v, "not available for arms from files yet (the chain impedance controller has "
                "stiffness, damping, joint_limit_damping, nullspace, orientation, compensation, "
-               "saturation, repulsion, self_collision, navigation, joint_stops)");
+               "saturation, repulsion, self_collision, navigation, joint_stops, "
+               "joint_limit_repulsion)");
   // Cartesian Rescaling (the thesis' key): the whole 3-D or 6-D command, its null space and the
   // repulsion scaled together within the joints' effort limits.
   if (auto v = c.get("saturation"))
@@ -199,6 +200,23 @@ void parseChainController(const Reader& r, const Map& c, const Chain& chain,
                              describe(v->node)));
     }
     if (self.enabled && !shapes) noShapes(*v);
+  }
+  // Joint-limit repulsion (control/joint_limit_repulsion.hpp): true | false | {gain, range,
+  // damping} (Kq [1/(rad s^2)], Rq [rad], Bq [1/s]; a key left out keeps its default).
+  RepulsionParams& joints = s.joint_limit_repulsion;
+  if (auto v = c.get("joint_limit_repulsion")) {
+    if (v->node.IsMap()) {
+      const Map m(r, *v, {"gain", "range", "damping"});
+      joints.enabled = true;
+      if (auto x = m.get("gain")) joints.gain = r.number(*x, Domain::nonnegative);
+      if (auto x = m.get("range")) joints.range = r.number(*x, Domain::positive);
+      if (auto x = m.get("damping")) joints.damping = r.number(*x, Domain::nonnegative);
+    } else if (v->node.IsScalar() && (v->node.Scalar() == "true" || v->node.Scalar() == "false")) {
+      joints.enabled = r.boolean(*v);
+    } else {
+      r.fail(*v, fmt::format("expected true, false or {{gain, range, damping}}, got {}",
+                             describe(v->node)));
+    }
   }
   if (auto v = c.get("type"))
     if (r.choice(*v, {"impedance", "joint_pd"}) != "impedance")
@@ -410,7 +428,8 @@ ChainScenario buildChainScenario(const Reader& r, const Map& top, const Map& rob
   if (auto v = top.get("controller")) {
     const Map c(r, *v, {"type", "stiffness", "damping", "repulsion", "joint_limit_damping",
                         "saturation", "navigation", "compensation", "singularity", "nullspace",
-                        "orientation", "self_collision", "joint_stops"});
+                        "orientation", "self_collision", "joint_stops",
+                        "joint_limit_repulsion"});
     parseChainController(r, c, chain, s.robot, s);
     gains = c.get("orientation");
   }

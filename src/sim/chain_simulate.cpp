@@ -125,6 +125,8 @@ ChainLoop makeChainLoop(const ChainScenario& sc) {
     l.repel = (sc.repulsion.obstacles.enabled && !l.obstacles.empty()) ||
               (sc.repulsion.self.enabled && !l.arm.self_pairs.empty());
   }
+  l.joint_repel = sc.joint_limit_repulsion.enabled;
+  l.joint_limits = makeJointLimitRepulsionData(chain);
   l.detect_traps = l.whole_arm && sc.repulsion.obstacles.enabled && !l.obstacles.empty();
   l.navigation = makeArmNavigationState(chain, l.obstacles.size());
   l.nav_params.law = sc.navigation;
@@ -170,11 +172,16 @@ void chainControl(const ChainScenario& sc, ChainLoop& l, double t, ChainStepReco
     armClearance(l.arm, l.arm_data, l.obstacles, t);
   }
   if (l.detect_traps) navigationStep(sc, l, t, lock);
+  // The joints kept off their limits (the same state, model terms and lock as the repulsion).
+  if (l.joint_repel)
+    jointLimitRepulsionTorque(chain, sc.joint_limit_repulsion, l.joint_limits, c.model, l.q, l.qd,
+                              lock);
 
   std::uint32_t flags = 0;
   l.commanded = c.tau_task + c.tau_bias + c.tau_null + c.tau_limits;  // before the controller's clip
   if (l.repel) l.commanded += l.arm_data.tau;
   if (l.detect_traps) l.commanded += l.navigation.tau;  // a link episode's force (else 0)
+  if (l.joint_repel) l.commanded += l.joint_limits.tau;
   const bool rescale = sc.controller.saturation == Saturation::rescale;
   if (!l.commanded.allFinite() || !c.tau.allFinite() || (rescale && !c.tau_force.allFinite())) {
     flags |= kFlagClamped;
@@ -182,11 +189,13 @@ void chainControl(const ChainScenario& sc, ChainLoop& l, double t, ChainStepReco
     l.tau.setZero();
   } else {
     if (rescale) {
-      // Cartesian Rescaling: the command, the null space, the repulsion and a held link's force
-      // scale together by one α (chain_impedance.hpp); the command is then within the limits.
+      // Cartesian Rescaling: the command, the null space, the repulsions (whole-arm, joint-limit)
+      // and a held link's force scale together by one α (chain_impedance.hpp); the command is
+      // then within the limits.
       l.tau.setZero();  // here: the torques that scale with the command beside τ_force + τ_null
       if (l.repel) l.tau += l.arm_data.tau;
       if (l.detect_traps) l.tau += l.navigation.tau;
+      if (l.joint_repel) l.tau += l.joint_limits.tau;
       chainRescaleTorque(chain, l.control, l.tau, l.commanded);
       if (c.rescaled) flags |= kFlagRescaled;
       if (c.bias_saturated) flags |= kFlagBiasSaturated;
@@ -194,7 +203,8 @@ void chainControl(const ChainScenario& sc, ChainLoop& l, double t, ChainStepReco
     for (int i = 0; i < n; ++i) {
       const double lim = chain.joints[i].effort_limit;
       // the actuators can never do more
-      l.tau[i] = std::clamp(l.repel || rescale ? l.commanded[i] : c.tau[i], -lim, lim);
+      l.tau[i] = std::clamp(l.repel || l.joint_repel || rescale ? l.commanded[i] : c.tau[i],
+                            -lim, lim);
       if (std::abs(l.commanded[i]) > lim * (1.0 + 1e-12)) flags |= kFlagSaturated;
     }
   }

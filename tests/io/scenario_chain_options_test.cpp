@@ -99,6 +99,19 @@ TEST(ScenarioChainOptions, EveryKeyIsReadAndEchoed) {
   EXPECT_TRUE(d.navigation_link_attraction);
 }
 
+// controller.joint_limit_repulsion (tests/io/scenario_chain_shapes_test.cpp reads it): summary.json
+// echoes the law as run when it is on, and has no field when it is off.
+TEST(ScenarioChainOptions, TheJointLimitRepulsionIsEchoedWhenOn) {
+  ChainScenario s = chainOf(std::string(kPanda) + "controller: {joint_limit_repulsion: {range: 0.3}}\n");
+  nlohmann::ordered_json j = summaryJson(s, RunMetrics{});
+  EXPECT_EQ(j["controller"]["joint_limit_repulsion"]["range"], 0.3);
+  EXPECT_EQ(j["controller"]["joint_limit_repulsion"]["gain"], s.joint_limit_repulsion.gain);
+  EXPECT_EQ(j["controller"]["joint_limit_repulsion"]["damping"], s.joint_limit_repulsion.damping);
+  s = chainOf(kPanda);
+  j = summaryJson(s, RunMetrics{});
+  EXPECT_FALSE(j["controller"].contains("joint_limit_repulsion"));
+}
+
 TEST(ScenarioChainOptions, BadValues) {
   const std::string p = std::string(kPanda) + "controller:\n";
   expectError(p + "  joint_stops: yes\n", "controller.joint_stops", "must be true or false");

@@ -16,6 +16,7 @@
 #include <fmt/format.h>
 
 #include "impnav/control/arm_repulsion.hpp"
+#include "impnav/control/joint_limit_repulsion.hpp"
 #include "impnav/core/error.hpp"
 #include "impnav/geometry/distance.hpp"
 #include "impnav/io/scenario.hpp"
@@ -107,6 +108,35 @@ TEST(ScenarioChainShapes, RepulsionAndSelfCollisionKeys) {
   EXPECT_FALSE(s.repulsion.self.enabled);
   s = chainOf(std::string(kPanda) + "controller: {repulsion: {gain: 1, range: 0.1}}\n");
   EXPECT_EQ(s.repulsion.obstacles.damping, 0.0);
+}
+
+// controller.joint_limit_repulsion (control/joint_limit_repulsion.hpp): off by default; true
+// gives the default gains; a map the keys it names over them; a bad value is an error naming it.
+TEST(ScenarioChainShapes, JointLimitRepulsionKey) {
+  const RepulsionParams d = defaultJointLimitRepulsion();
+  ChainScenario s = chainOf(kPanda);
+  EXPECT_FALSE(s.joint_limit_repulsion.enabled);
+  s = chainOf(std::string(kPanda) + "controller: {joint_limit_repulsion: true}\n");
+  EXPECT_TRUE(s.joint_limit_repulsion.enabled);
+  EXPECT_EQ(s.joint_limit_repulsion.gain, d.gain);
+  EXPECT_EQ(s.joint_limit_repulsion.range, d.range);
+  EXPECT_EQ(s.joint_limit_repulsion.damping, d.damping);
+  s = chainOf(std::string(kPanda) + "controller: {joint_limit_repulsion: {range: 0.3, damping: 5}}\n");
+  EXPECT_TRUE(s.joint_limit_repulsion.enabled);
+  EXPECT_EQ(s.joint_limit_repulsion.gain, d.gain);
+  EXPECT_EQ(s.joint_limit_repulsion.range, 0.3);
+  EXPECT_EQ(s.joint_limit_repulsion.damping, 5.0);
+  s = chainOf(std::string(kPanda) + "controller: {joint_limit_repulsion: false}\n");
+  EXPECT_FALSE(s.joint_limit_repulsion.enabled);
+  expectError(std::string(kPanda) + "controller: {joint_limit_repulsion: {range: 0}}\n",
+              "controller.joint_limit_repulsion.range", "");
+  expectError(std::string(kPanda) + "controller: {joint_limit_repulsion: {stiffness: 3}}\n",
+              "controller.joint_limit_repulsion.stiffness", "unknown key");
+  expectError(std::string(kPanda) + "controller: {joint_limit_repulsion: 3}\n",
+              "controller.joint_limit_repulsion", "expected true, false or");
+  const std::string e = "robot: {model: elbow3}\nstart: [0.25, 0.25, 0.30]\ntarget: [0.50, -0.10, 0.25]\n";
+  expectError(e + "controller: {joint_limit_repulsion: true}\n", "controller.joint_limit_repulsion",
+              "unknown key");
 }
 
 TEST(ScenarioChainShapes, NavigationKeys) {

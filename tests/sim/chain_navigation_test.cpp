@@ -13,6 +13,8 @@
 //     gets its own tangent;
 //   - a link episode whose speed test is fooled by a vibrating held point stalls by its lack of
 //     progress (stall_by_progress) and escapes (a bar scene chosen by the default scheme's run);
+//   - a Panda shelf escape with the joints repelled from their limits (joint_limit_repulsion)
+//     reaches no stop and touches nothing;
 //   - steps in navigation allocate nothing.
 #include <gtest/gtest.h>
 
@@ -274,6 +276,37 @@ TEST(ChainNavigation, APandaEscapeWithAJointOnItsStopTouchesNothing) {
   EXPECT_GT(j.navigation_rows, 0);
   EXPECT_GT(j.fcl_min, 0.0);
   EXPECT_GT(j.fcl_self, 0.0);
+}
+
+// Panda trap scene shelf 0 (bench/trap_families.hpp) with the escape: by default joint 6 reaches
+// its lower stop in impedance mode after the tool episode, the controller's model takes it as
+// free, and link 7 goes 41 mm into the board (docs/trap-escape.md, "Collisions"). With the
+// joint-limit repulsion (control/joint_limit_repulsion.hpp, default gains) no joint reaches its
+// stop and no link touches (FCL on every recorded posture, the controller's self pairs); the
+// steps with the law acting allocate nothing.
+TEST(ChainNavigation, APandaShelfEscapeWithTheJointsRepelledFromTheirLimitsTouchesNothing) {
+  const bench::TrapArm arm = bench::makeTrapArm("panda");
+  const bench::TrapScene scene = bench::makeTrapScene(arm, bench::TrapFamily::shelf, 0);
+  ASSERT_TRUE(scene.valid);
+  ChainScenario s = bench::withEscape(scene.scenario, true);
+  const Judged before = runAndJudge(s, true);
+  s.joint_limit_repulsion.enabled = true;
+  const Judged j = runAndJudge(s, true);
+  // the scene as it is today (on the build that drew it): the default run collides
+  EXPECT_LT(before.fcl_min, 0.0);
+  EXPECT_GT(before.run.metrics.joint_stop_steps, 0);
+  EXPECT_EQ(j.run.metrics.status, 0);
+  EXPECT_EQ(j.run.metrics.joint_stop_steps, 0);
+  EXPECT_GT(j.fcl_min, 0.0);
+  EXPECT_GT(j.fcl_self, 0.0);
+  // the steps while the law acts on a joint allocate nothing
+  ChainLoop loop = makeChainLoop(s);
+  ChainStepRecord rec;
+  long k = 0;
+  for (; static_cast<double>(k) * s.dt < s.duration && loop.joint_limits.active == 0; ++k)
+    step(s, loop, rec, k);
+  ASSERT_GT(loop.joint_limits.active, 0);
+  EXPECT_EQ(allocationsOf200Steps(s, loop, rec, k), 0u);
 }
 
 // The controller's model of the joint stops (ChainScenario::stop_model, control/joint_stops.hpp):

@@ -3,8 +3,8 @@
 // (tests/io/scenario_chain_options_test.cpp; tests/tools/trap_escape_rates.cpp --yaml). Written
 // with 17 significant digits, so that loading it gives the scene's numbers exactly. The
 // whole-arm options (controller.joint_stops, controller.repulsion.coupling,
-// controller.navigation.stall / held_links / link_attraction) are written when they are not at
-// their defaults. Free of GoogleTest.
+// controller.navigation.stall / held_links / link_attraction, controller.joint_limit_repulsion)
+// are written when they are not at their defaults. Free of GoogleTest.
 #pragma once
 
 #include <string>
@@ -54,6 +54,11 @@ inline std::string yamlOfTrapScene(const bench::TrapArm& arm, const ChainScenari
                    s.controller.stiffness, s.controller.damping, rp.gain, rp.range, rp.damping,
                    s.repulsion.coupling == PairCoupling::stacked ? ", coupling: stacked" : "");
   if (s.stop_model) y += "  joint_stops: true\n";
+  if (s.joint_limit_repulsion.enabled) {
+    const RepulsionParams& jl = s.joint_limit_repulsion;
+    y += fmt::format("  joint_limit_repulsion: {{gain: {:.17g}, range: {:.17g}, damping: {:.17g}}}\n",
+                     jl.gain, jl.range, jl.damping);
+  }
   if (s.navigation.enabled)
     y += fmt::format("  navigation: {{gain: {}{}{}{}}}\n", s.navigation.gain,
                      s.navigation_stall_by_progress ? ", stall: progress" : "",

@@ -22,6 +22,10 @@
 //     progress — a stall is also an episode's point without net progress over trap_time
 //     (ArmNavigationParams::stall_by_progress); release — a link episode turns the tool's
 //     attraction off (ArmNavigationParams::link_attraction off))
+//     [LIMITS=default]   (default | repulsion | repulsion=RANGE | none: the joint-limit
+//     repulsion (ChainScenario::joint_limit_repulsion, control/joint_limit_repulsion.hpp) with
+//     its default gains, or with the range Rq = RANGE [rad] and the gains of the same stopping
+//     argument (jointLimitRepulsionStopping at 2.61 rad/s), off, or the scenario's default)
 //   build/ci/tests/impnav_trap_escape_rates --yaml DIR ARM FAMILY SEED   (the scene as two
 //     scenario files, DIR/<name>_escape.yaml and DIR/<name>_plain.yaml, for `impnav run`)
 #include <algorithm>
@@ -157,7 +161,22 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  std::string limits = argc > 10 ? argv[10] : "default";
+  double limits_range = kJointLimitRepulsionRange;
+  if (limits.rfind("repulsion=", 0) == 0) {
+    limits_range = std::atof(limits.c_str() + 10);
+    limits = "repulsion";
+  }
+  if ((limits != "default" && limits != "repulsion" && limits != "none") || !(limits_range > 0.0)) {
+    std::fprintf(stderr, "LIMITS must be default, repulsion[=RANGE] or none, got %s\n",
+                 limits.c_str());
+    return 2;
+  }
   const auto withSaturation = [&](ChainScenario s) {
+    if (limits == "repulsion")
+      s.joint_limit_repulsion = jointLimitRepulsionStopping(kJointLimitRepulsionSpeed, limits_range);
+    else if (limits == "none")
+      s.joint_limit_repulsion.enabled = false;
     s.controller.saturation = saturation;
     s.navigation_every_held_link = every;
     s.stop_model = stop_model;

@@ -58,6 +58,10 @@ int main(int argc, char** argv) {
   // IMPNAV_STOP_MODEL=1 / 0: the controller's model with / without the joint stops
   // (ChainScenario::stop_model; else its default)
   if (const char* e = std::getenv("IMPNAV_STOP_MODEL")) sc.stop_model = std::string(e) == "1";
+  // IMPNAV_JOINT_LIMITS=1 / 0: the joint-limit repulsion on / off (ChainScenario::
+  // joint_limit_repulsion, default gains; else its default)
+  if (const char* e = std::getenv("IMPNAV_JOINT_LIMITS"))
+    sc.joint_limit_repulsion.enabled = std::string(e) == "1";
   const Chain& chain = *sc.chain;
   const int n = chain.dof;
   ChainLoop l = makeChainLoop(sc);

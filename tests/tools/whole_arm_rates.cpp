@@ -22,6 +22,9 @@
 // the joint stops (ChainScenario::stop_model, control/joint_stops.hpp; else its default);
 // stacked = ArmRepulsionParams::coupling stacked (several pairs in range as one task; summed,
 // the default, otherwise);
+// limits = the joint-limit repulsion on (ChainScenario::joint_limit_repulsion with its default
+// gains, control/joint_limit_repulsion.hpp; off by default); progress (with nav) = a stall is
+// also an episode's point without net progress (ArmNavigationParams::stall_by_progress);
 // FAMILY: bar, shelf, table or crossing alone.
 #include <algorithm>
 #include <cstdio>
@@ -78,6 +81,9 @@ int main(int argc, char** argv) {
       if (fade || damped) scenario.repulsion.fade_singular = fade;
       if (options.find("stacked") != std::string::npos)
         scenario.repulsion.coupling = PairCoupling::stacked;
+      if (options.find("limits") != std::string::npos) scenario.joint_limit_repulsion.enabled = true;
+      if (options.find("progress") != std::string::npos)
+        scenario.navigation_stall_by_progress = true;
       if (longer) scenario.duration = kEscapeDuration;
       if (nav) {
         scenario.navigation = NavigationParams{};

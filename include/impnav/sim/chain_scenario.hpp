@@ -14,6 +14,7 @@
 
 #include "impnav/control/arm_repulsion.hpp"
 #include "impnav/control/chain_impedance.hpp"
+#include "impnav/control/joint_limit_repulsion.hpp"
 #include "impnav/control/params.hpp"
 #include "impnav/control/target.hpp"
 #include "impnav/core/types.hpp"
@@ -103,6 +104,11 @@ struct ChainScenario {
   // attraction (ArmNavigationParams::link_attraction), on by default; off: the tool's target at
   // rest where it is.
   bool navigation_link_attraction = true;
+
+  // Joint-limit repulsion (control/joint_limit_repulsion.hpp): every revolute joint repelled
+  // from its limits within Rq, {enabled, Kq [1/(rad s^2)], Rq [rad], Bq [1/s]}; the key
+  // `controller.joint_limit_repulsion` (true | false | {gain, range, damping}). Off by default.
+  RepulsionParams joint_limit_repulsion = defaultJointLimitRepulsion();
 
   static ArmRepulsionParams defaultArmRepulsion() {
     ArmRepulsionParams p;

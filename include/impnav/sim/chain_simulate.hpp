@@ -1,6 +1,7 @@
 // The closed loop of an arm from a file (sim/chain_scenario.hpp): sense → chain impedance
 // (control/chain_impedance.hpp) + whole-arm repulsion (control/arm_repulsion.hpp: every link
-// shape against every obstacle at the step's time, and the self pairs) → actuators (clipped to the joints' effort limits) → chain forward
+// shape against every obstacle at the step's time, and the self pairs) + joint-limit repulsion
+// (control/joint_limit_repulsion.hpp, when enabled) → actuators (clipped to the joints' effort limits) → chain forward
 // dynamics (the true model, model/chain_forward_dynamics.hpp) → integrate → joint stops → check.
 //
 // The same loop as the thesis arms' (sim/simulate.hpp): the same integrators, the same joint
@@ -22,6 +23,7 @@
 #include "impnav/control/arm_navigation.hpp"
 #include "impnav/control/arm_repulsion.hpp"
 #include "impnav/control/chain_impedance.hpp"
+#include "impnav/control/joint_limit_repulsion.hpp"
 #include "impnav/control/joint_stops.hpp"
 #include "impnav/control/navigation.hpp"
 #include "impnav/core/rotation.hpp"
@@ -81,6 +83,9 @@ struct ChainLoop {
   std::vector<geometry::MovingShape> obstacles; // the scenario's obstacles, in order
   ArmRepulsionModel arm;                        // shapes, bounds, self pairs
   ArmRepulsionData arm_data;                    // the step's poses, contacts, torque
+  // Joint-limit repulsion (control/joint_limit_repulsion.hpp), with scenario.joint_limit_repulsion:
+  bool joint_repel = false;                     // the law is enabled
+  JointLimitRepulsionData joint_limits;         // its torque (added as the whole-arm repulsion's)
   // Trap detection and escape (control/arm_navigation.hpp): with the obstacle repulsion on.
   bool detect_traps = false;                    // obstacles and their repulsion
   ArmNavigationParams nav_params;               // the scenario's navigation, R, tolerance, K
