@@ -21,6 +21,7 @@
 #include "impnav/io/outputs.hpp"
 #include "impnav/io/scenario.hpp"
 #include "impnav/sim/chain_simulate.hpp"
+#include "support/scenario_errors.hpp"
 #include "support/trap_scene_yaml.hpp"
 
 namespace impnav {
@@ -31,24 +32,9 @@ constexpr const char* kPanda = "robot: {model: panda}\n"
                                "target: [0.45, 0.15, 0.40]\n";
 constexpr const char* kLaws = "  repulsion: {gain: 3000, range: 0.05";  // + "}" or options
 
-ChainScenario chainOf(const std::string& yaml) {
-  const AnyScenario any = parseScenario(yaml, "options.yaml");
-  EXPECT_TRUE(std::holds_alternative<ChainScenario>(any));
-  return std::get<ChainScenario>(any);
-}
 
-void expectError(const std::string& yaml, const std::string& key, const std::string& reason) {
-  try {
-    parseScenario(yaml, "bad.yaml");
-    ADD_FAILURE() << "no error for:\n" << yaml;
-  } catch (const Error& e) {
-    const std::string m = e.what();
-    EXPECT_EQ(e.key(), key) << m;
-    EXPECT_EQ(m.rfind("bad.yaml: " + key + ": ", 0), 0u) << m;
-    EXPECT_NE(m.find(reason), std::string::npos) << m;
-    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
-  }
-}
+ChainScenario chainOf(const std::string& yaml) { return testsupport::chainScenarioOf(yaml, "options.yaml"); }
+using testsupport::expectScenarioError;
 
 TEST(ScenarioChainOptions, AbsentKeysKeepTheDefaults) {
   const ChainScenario s = chainOf(std::string(kPanda) + "controller:\n" + kLaws +
@@ -114,39 +100,39 @@ TEST(ScenarioChainOptions, TheJointLimitRepulsionIsEchoedWhenOn) {
 
 TEST(ScenarioChainOptions, BadValues) {
   const std::string p = std::string(kPanda) + "controller:\n";
-  expectError(p + "  joint_stops: yes\n", "controller.joint_stops", "must be true or false");
-  expectError(p + "  joint_stops: 1\n", "controller.joint_stops", "must be true or false");
-  expectError("robot: {model: panda, joint_stops: false}\n" +
+  expectScenarioError(p + "  joint_stops: yes\n", "controller.joint_stops", "must be true or false");
+  expectScenarioError(p + "  joint_stops: 1\n", "controller.joint_stops", "must be true or false");
+  expectScenarioError("robot: {model: panda, joint_stops: false}\n" +
                   std::string(kPanda).substr(std::string(kPanda).find('\n') + 1) +
                   "controller: {joint_stops: true}\n",
               "controller.joint_stops", "needs robot.joint_stops: true");
-  expectError(p + kLaws + ", coupling: stack}\n", "controller.repulsion.coupling",
+  expectScenarioError(p + kLaws + ", coupling: stack}\n", "controller.repulsion.coupling",
               "must be one of summed | stacked, got \"stack\" (did you mean 'stacked'?)");
-  expectError(p + kLaws + ", coupling: [summed]}\n", "controller.repulsion.coupling",
+  expectScenarioError(p + kLaws + ", coupling: [summed]}\n", "controller.repulsion.coupling",
               "must be one of summed | stacked");
-  expectError(p + kLaws + ", couplng: stacked}\n", "controller.repulsion.couplng",
+  expectScenarioError(p + kLaws + ", couplng: stacked}\n", "controller.repulsion.couplng",
               "unknown key (did you mean 'coupling'?)");
   const std::string nav = p + kLaws + "}\n  navigation: {gain: 1, ";
-  expectError(nav + "stall: time}\n", "controller.navigation.stall",
+  expectScenarioError(nav + "stall: time}\n", "controller.navigation.stall",
               "must be one of speed | progress, got \"time\"");
-  expectError(nav + "stall: true}\n", "controller.navigation.stall",
+  expectScenarioError(nav + "stall: true}\n", "controller.navigation.stall",
               "must be one of speed | progress");
-  expectError(nav + "held_links: all}\n", "controller.navigation.held_links",
+  expectScenarioError(nav + "held_links: all}\n", "controller.navigation.held_links",
               "must be one of closest | every, got \"all\"");
-  expectError(nav + "link_attraction: off}\n", "controller.navigation.link_attraction",
+  expectScenarioError(nav + "link_attraction: off}\n", "controller.navigation.link_attraction",
               "must be true or false");
-  expectError(nav + "held_link: every}\n", "controller.navigation.held_link",
+  expectScenarioError(nav + "held_link: every}\n", "controller.navigation.held_link",
               "unknown key (did you mean 'held_links'?)");
   // the navigation options come with the navigation, which needs the repulsion
-  expectError(p + "  navigation: {gain: 1, stall: progress}\n", "controller.navigation",
+  expectScenarioError(p + "  navigation: {gain: 1, stall: progress}\n", "controller.navigation",
               "needs controller.repulsion");
   // the thesis arms have none of these keys
   const std::string elbow = "robot: {model: elbow3}\nstart: [0.3, 0.2, 0.3]\n"
                             "target: [0.5, -0.1, 0.25]\ncontroller:\n";
-  expectError(elbow + "  joint_stops: true\n", "controller.joint_stops", "unknown key");
-  expectError(elbow + kLaws + ", coupling: stacked}\n", "controller.repulsion.coupling",
+  expectScenarioError(elbow + "  joint_stops: true\n", "controller.joint_stops", "unknown key");
+  expectScenarioError(elbow + kLaws + ", coupling: stacked}\n", "controller.repulsion.coupling",
               "unknown key");
-  expectError(elbow + kLaws + "}\n  navigation: {gain: 1, stall: progress}\n",
+  expectScenarioError(elbow + kLaws + "}\n  navigation: {gain: 1, stall: progress}\n",
               "controller.navigation.stall", "unknown key");
 }
 

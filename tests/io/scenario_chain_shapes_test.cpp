@@ -25,6 +25,7 @@
 #include "impnav/model/chain_shapes.hpp"
 #include "impnav/model/parameters.hpp"
 #include "support/elbow3_urdf.hpp"
+#include "support/scenario_errors.hpp"
 
 namespace impnav {
 namespace {
@@ -33,24 +34,9 @@ constexpr const char* kPanda = "robot: {model: panda}\n"
                                "start: {joints: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]}\n"
                                "target: [0.45, 0.15, 0.40]\n";
 
-ChainScenario chainOf(const std::string& yaml) {
-  const AnyScenario any = parseScenario(yaml, "shapes.yaml");
-  EXPECT_TRUE(std::holds_alternative<ChainScenario>(any));
-  return std::get<ChainScenario>(any);
-}
 
-void expectError(const std::string& yaml, const std::string& key, const std::string& reason) {
-  try {
-    parseScenario(yaml, "bad.yaml");
-    ADD_FAILURE() << "no error for:\n" << yaml;
-  } catch (const Error& e) {
-    const std::string m = e.what();
-    EXPECT_EQ(e.key(), key) << m;
-    EXPECT_EQ(m.rfind("bad.yaml: " + key + ": ", 0), 0u) << m;
-    EXPECT_NE(m.find(reason), std::string::npos) << m;
-    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
-  }
-}
+ChainScenario chainOf(const std::string& yaml) { return testsupport::chainScenarioOf(yaml, "shapes.yaml"); }
+using testsupport::expectScenarioError;
 
 TEST(ScenarioChainShapes, EveryShapeIsReadIntoItsGeometry) {
   const ChainScenario s = chainOf(std::string(kPanda) +
@@ -128,14 +114,14 @@ TEST(ScenarioChainShapes, JointLimitRepulsionKey) {
   EXPECT_EQ(s.joint_limit_repulsion.damping, 5.0);
   s = chainOf(std::string(kPanda) + "controller: {joint_limit_repulsion: false}\n");
   EXPECT_FALSE(s.joint_limit_repulsion.enabled);
-  expectError(std::string(kPanda) + "controller: {joint_limit_repulsion: {range: 0}}\n",
+  expectScenarioError(std::string(kPanda) + "controller: {joint_limit_repulsion: {range: 0}}\n",
               "controller.joint_limit_repulsion.range", "");
-  expectError(std::string(kPanda) + "controller: {joint_limit_repulsion: {stiffness: 3}}\n",
+  expectScenarioError(std::string(kPanda) + "controller: {joint_limit_repulsion: {stiffness: 3}}\n",
               "controller.joint_limit_repulsion.stiffness", "unknown key");
-  expectError(std::string(kPanda) + "controller: {joint_limit_repulsion: 3}\n",
+  expectScenarioError(std::string(kPanda) + "controller: {joint_limit_repulsion: 3}\n",
               "controller.joint_limit_repulsion", "expected true, false or");
   const std::string e = "robot: {model: elbow3}\nstart: [0.25, 0.25, 0.30]\ntarget: [0.50, -0.10, 0.25]\n";
-  expectError(e + "controller: {joint_limit_repulsion: true}\n", "controller.joint_limit_repulsion",
+  expectScenarioError(e + "controller: {joint_limit_repulsion: true}\n", "controller.joint_limit_repulsion",
               "unknown key");
 }
 
@@ -175,13 +161,13 @@ std::string sphereOnLink(const std::string& link) {
 
 TEST(ScenarioChainShapes, AStartThatPenetratesNamesTheObstacleAndTheLink) {
   // (the first link in the file's order whose shape holds that point is named)
-  expectError(std::string(kPanda) + sphereOnLink("panda_link3"), "start",
+  expectScenarioError(std::string(kPanda) + sphereOnLink("panda_link3"), "start",
               "the arm's link 'panda_link");
-  expectError(std::string(kPanda) + sphereOnLink("panda_link3"), "start",
+  expectScenarioError(std::string(kPanda) + sphereOnLink("panda_link3"), "start",
               "touches or penetrates obstacles[1] (center (");
   // The half-space above z = 0.6 m (normal down): the tool point (z = 0.49 m) is free, the
   // forearm (up to 0.79 m) is not.
-  expectError(std::string(kPanda) + "obstacles: [{shape: plane, point: [0, 0, 0.6], normal: [0, 0, -1]}]\n",
+  expectScenarioError(std::string(kPanda) + "obstacles: [{shape: plane, point: [0, 0, 0.6], normal: [0, 0, -1]}]\n",
               "start", "touches or penetrates obstacles[0] (a plane)");
 }
 
@@ -224,7 +210,7 @@ TEST(ScenarioChainShapes, AStartThatPenetratesItselfNamesTheLinks) {
       "{:.17g}, {:.17g}]}}\ntarget: [0.45, 0.15, 0.40]\n",
       q[0], q[1], q[2], q[3], q[4], q[5], q[6]);
   // The first penetrating pair in the self-pair order is the one named.
-  expectError(head, "start", "the arm's links " + links + " touch or penetrate each other");
+  expectScenarioError(head, "start", "the arm's links " + links + " touch or penetrate each other");
   // Switched off, the same start loads.
   EXPECT_NO_THROW(parseScenario(head + "controller: {self_collision: false}\n", "ok.yaml"));
 }
@@ -234,44 +220,44 @@ TEST(ScenarioChainShapes, DegenerateShapesNameTheKey) {
   auto obs = [&](const std::string& item) {
     return p + "obstacles:\n  - {center: [0.9, 0.9, 0.9], radius: 0.01}\n  - {center: [0.9, -0.9, 0.9], radius: 0.01}\n  - " + item + "\n";
   };
-  expectError(obs("{shape: box, center: [0.8, 0, 0.2], size: [0.1, 0, 0.1]}"), "obstacles[2].size",
+  expectScenarioError(obs("{shape: box, center: [0.8, 0, 0.2], size: [0.1, 0, 0.1]}"), "obstacles[2].size",
               "every edge length must be > 0 (at least 1e-09 m), got (0.1, 0, 0.1)");
-  expectError(obs("{shape: box, center: [0.8, 0, 0.2], size: [0.1, -0.2, 0.1]}"), "obstacles[2].size",
+  expectScenarioError(obs("{shape: box, center: [0.8, 0, 0.2], size: [0.1, -0.2, 0.1]}"), "obstacles[2].size",
               "every edge length must be > 0");
-  expectError(obs("{shape: box, center: [0.8, 0, 0.2], size: [0.1, 0.1]}"), "obstacles[2].size",
+  expectScenarioError(obs("{shape: box, center: [0.8, 0, 0.2], size: [0.1, 0.1]}"), "obstacles[2].size",
               "expected 3");
-  expectError(obs("{shape: box, center: [0.8, 0, 0.2], size: [0.1, 0.1, 0.1], orientation: "
+  expectScenarioError(obs("{shape: box, center: [0.8, 0, 0.2], size: [0.1, 0.1, 0.1], orientation: "
                   "{quaternion: [0, 0, 0, 0]}}"),
               "obstacles[2].orientation.quaternion", "not a unit quaternion");
-  expectError(obs("{shape: sphere, center: [0.8, 0, 0.2], radius: 0}"), "obstacles[2].radius",
+  expectScenarioError(obs("{shape: sphere, center: [0.8, 0, 0.2], radius: 0}"), "obstacles[2].radius",
               "must be a number > 0");
-  expectError(obs("{shape: capsule, from: [0.8, 0, 0.2], to: [0.8, 0, 0.2], radius: 0.02}"),
+  expectScenarioError(obs("{shape: capsule, from: [0.8, 0, 0.2], to: [0.8, 0, 0.2], radius: 0.02}"),
               "obstacles[2].to", "zero-length capsule");
-  expectError(obs("{shape: capsule, from: [0.8, 0, 0.2], to: [0.8, 0.1, 0.2], radius: -1}"),
+  expectScenarioError(obs("{shape: capsule, from: [0.8, 0, 0.2], to: [0.8, 0.1, 0.2], radius: -1}"),
               "obstacles[2].radius", "> 0");
-  expectError(obs("{shape: cylinder, center: [0.8, 0, 0.2], axis: [0, 0, 0], height: 0.1, radius: 0.02}"),
+  expectScenarioError(obs("{shape: cylinder, center: [0.8, 0, 0.2], axis: [0, 0, 0], height: 0.1, radius: 0.02}"),
               "obstacles[2].axis", "the axis must not be zero");
-  expectError(obs("{shape: cylinder, center: [0.8, 0, 0.2], axis: [0, 0, 1], height: 0, radius: 0.02}"),
+  expectScenarioError(obs("{shape: cylinder, center: [0.8, 0, 0.2], axis: [0, 0, 1], height: 0, radius: 0.02}"),
               "obstacles[2].height", "> 0");
-  expectError(obs("{shape: plane, point: [0, 0, -0.1], normal: [0, 0, 0]}"), "obstacles[2].normal",
+  expectScenarioError(obs("{shape: plane, point: [0, 0, -0.1], normal: [0, 0, 0]}"), "obstacles[2].normal",
               "the normal must not be zero");
-  expectError(obs("{shape: plane, point: [0, 0, .nan], normal: [0, 0, 1]}"), "obstacles[2].point[2]",
+  expectScenarioError(obs("{shape: plane, point: [0, 0, .nan], normal: [0, 0, 1]}"), "obstacles[2].point[2]",
               "NaN and infinity are not allowed");
-  expectError(obs("{shape: box, center: [0.8, 0, 0.2], size: [0.1, 0.1, .inf]}"), "obstacles[2].size[2]",
+  expectScenarioError(obs("{shape: box, center: [0.8, 0, 0.2], size: [0.1, 0.1, .inf]}"), "obstacles[2].size[2]",
               "NaN and infinity are not allowed");
-  expectError(obs("{shape: sphere, center: [0.8, 0, 0.2], radius: 0.02, velocity: [1e9, 0, 0]}"),
+  expectScenarioError(obs("{shape: sphere, center: [0.8, 0, 0.2], radius: 0.02, velocity: [1e9, 0, 0]}"),
               "obstacles[2].velocity", "speeds beyond");
-  expectError(obs("{shape: torus, center: [0.8, 0, 0.2]}"), "obstacles[2].shape", "torus");
-  expectError(obs("{shape: box, center: [0.8, 0, 0.2], radius: 0.1}"), "obstacles[2].radius",
+  expectScenarioError(obs("{shape: torus, center: [0.8, 0, 0.2]}"), "obstacles[2].shape", "torus");
+  expectScenarioError(obs("{shape: box, center: [0.8, 0, 0.2], radius: 0.1}"), "obstacles[2].radius",
               "not a key of a box (a box has center, size and orientation)");
-  expectError(obs("{shape: capsule, from: [0.8, 0, 0.2], radius: 0.1}"), "obstacles[2].to",
+  expectScenarioError(obs("{shape: capsule, from: [0.8, 0, 0.2], radius: 0.1}"), "obstacles[2].to",
               "missing");
-  expectError(obs("{shape: box, center: [0.8, 0, 2000], size: [0.1, 0.1, 0.1]}"),
+  expectScenarioError(obs("{shape: box, center: [0.8, 0, 2000], size: [0.1, 0.1, 0.1]}"),
               "obstacles[2].center", "beyond ±1000 m");
 }
 
 TEST(ScenarioChainShapes, TargetInsideAShapeIsRefused) {
-  expectError(std::string(kPanda) +
+  expectScenarioError(std::string(kPanda) +
                   "obstacles: [{shape: box, center: [0.45, 0.15, 0.40], size: [0.05, 0.05, 0.05]}]\n",
               "target", "inside (or on) obstacles[0] (a box)");
 }
@@ -286,9 +272,9 @@ TEST(ScenarioChainShapes, RepulsionOrSelfCollisionNeedCollisionGeometry) {
   const ChainScenario s = chainOf(head);
   ASSERT_FALSE(s.hasShapes());
   EXPECT_FALSE(s.repulsion.self.enabled);
-  expectError(head + "controller: {repulsion: {gain: 1, range: 0.1}}\n", "controller.repulsion",
+  expectScenarioError(head + "controller: {repulsion: {gain: 1, range: 0.1}}\n", "controller.repulsion",
               "needs the arm's collision geometry");
-  expectError(head + "controller: {self_collision: true}\n", "controller.self_collision",
+  expectScenarioError(head + "controller: {self_collision: true}\n", "controller.self_collision",
               "needs the arm's collision geometry");
   // Without collision shapes an obstacle of any shape is sensed from the tool point.
   const ChainScenario b = chainOf(head + "obstacles: [{shape: box, center: [0.4, 0.3, 0.1], size: [0.1, 0.1, 0.1]}]\n");
@@ -299,11 +285,11 @@ TEST(ScenarioChainShapes, ThesisArmsKeepSpheresOnly) {
   const std::string e = "robot: {model: elbow3}\nstart: [0.25, 0.25, 0.30]\ntarget: [0.50, -0.10, 0.25]\n";
   EXPECT_NO_THROW(parseScenario(e + "obstacles: [{shape: sphere, center: [0.4, 0, 0.6], radius: 0.05}]\n",
                                 "ok.yaml"));
-  expectError(e + "obstacles: [{shape: box, center: [0.4, 0, 0.6], size: [0.1, 0.1, 0.1]}]\n",
+  expectScenarioError(e + "obstacles: [{shape: box, center: [0.4, 0, 0.6], size: [0.1, 0.1, 0.1]}]\n",
               "obstacles[0].shape", "elbow3 takes sphere obstacles only");
-  expectError(e + "obstacles: [{center: [0.4, 0, 0.6], radius: 0.05, velocity: [0, 0.1, 0]}]\n",
+  expectScenarioError(e + "obstacles: [{center: [0.4, 0, 0.6], radius: 0.05, velocity: [0, 0.1, 0]}]\n",
               "obstacles[0].velocity", "a moving obstacle is for arms from files");
-  expectError(e + "controller: {self_collision: true}\n", "controller.self_collision", "unknown key");
+  expectScenarioError(e + "controller: {self_collision: true}\n", "controller.self_collision", "unknown key");
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "impnav/io/scenario.hpp"
 #include "impnav/model/chain_kinematics.hpp"
 #include "support/elbow3_urdf.hpp"
+#include "support/scenario_errors.hpp"
 
 namespace impnav {
 namespace {
@@ -146,36 +147,23 @@ TEST(ScenarioChain, AFileIsRelativeToTheScenario) {
   EXPECT_EQ(s.name, "s");
 }
 
-// "FILE: KEY: ...REASON..." from one Error, whose key() is KEY.
-void expectError(const std::string& yaml, const std::string& key, const std::string& reason,
-                 const std::string& origin = "bad.yaml") {
-  try {
-    parseScenario(yaml, origin);
-    ADD_FAILURE() << "no error for:\n" << yaml;
-  } catch (const Error& e) {
-    const std::string m = e.what();
-    EXPECT_EQ(e.key(), key) << m;
-    EXPECT_EQ(m.rfind(origin + ": " + key + ": ", 0), 0u) << m;
-    EXPECT_NE(m.find(reason), std::string::npos) << m;
-    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
-  }
-}
+using testsupport::expectScenarioError;
 
 TEST(ScenarioChain, BadRobot) {
-  expectError("robot: {model: panda, file: a.urdf}\n", "robot.model", "either robot.model or robot.file");
-  expectError("robot: {file: nosuch.urdf}\n", "robot.file", "no such file");
-  expectError("robot: {file: \"\"}\n", "robot.file", "empty");
-  expectError("robot: {model: panda, tool: nosuchlink}\n", "robot.tool", "nosuchlink");
-  expectError("robot: {model: panda, links: []}\n", "robot.links", "only for the thesis arms");
-  expectError("robot: {model: ur5e, torque_limits: 5}\n", "robot.torque_limits", "only for the thesis arms");
-  expectError("robot: {model: elbow3, tool: t}\n", "robot.tool", "only for arms from files");
-  expectError("robot: {model: elbow3, home: [0, 0, 0]}\n", "robot.home", "only for arms from files");
-  expectError("robot: {model: panda, home: [0, 0]}\n", "robot.home", "expected 7");
-  expectError("robot: {model: panda, home: [0, 0, 0, 0, 0, 0, 0]}\n", "robot.home",
+  expectScenarioError("robot: {model: panda, file: a.urdf}\n", "robot.model", "either robot.model or robot.file");
+  expectScenarioError("robot: {file: nosuch.urdf}\n", "robot.file", "no such file");
+  expectScenarioError("robot: {file: \"\"}\n", "robot.file", "empty");
+  expectScenarioError("robot: {model: panda, tool: nosuchlink}\n", "robot.tool", "nosuchlink");
+  expectScenarioError("robot: {model: panda, links: []}\n", "robot.links", "only for the thesis arms");
+  expectScenarioError("robot: {model: ur5e, torque_limits: 5}\n", "robot.torque_limits", "only for the thesis arms");
+  expectScenarioError("robot: {model: elbow3, tool: t}\n", "robot.tool", "only for arms from files");
+  expectScenarioError("robot: {model: elbow3, home: [0, 0, 0]}\n", "robot.home", "only for arms from files");
+  expectScenarioError("robot: {model: panda, home: [0, 0]}\n", "robot.home", "expected 7");
+  expectScenarioError("robot: {model: panda, home: [0, 0, 0, 0, 0, 0, 0]}\n", "robot.home",
               "q4 = 0 rad is outside the limits of joint 'panda_joint4'");
-  expectError("robot: {model: panda, payload: -1}\n", "robot.payload", ">= 0");
-  expectError("robot: {model: panda, payload: 1e6}\n", "robot.payload", "at most");
-  expectError("robot: {model: panda, gravity: [0, 0]}\n", "robot.gravity", "expected 3");
+  expectScenarioError("robot: {model: panda, payload: -1}\n", "robot.payload", ">= 0");
+  expectScenarioError("robot: {model: panda, payload: 1e6}\n", "robot.payload", "at most");
+  expectScenarioError("robot: {model: panda, gravity: [0, 0]}\n", "robot.gravity", "expected 3");
   const fs::path dir = scratch("bad_file");
   writeText(dir / "zero_axis.urdf",
             "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"><inertial><mass value=\"1\"/>"
@@ -183,83 +171,83 @@ TEST(ScenarioChain, BadRobot) {
             "<joint name=\"j1\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
             "<axis xyz=\"0 0 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>"
             "</joint></robot>\n");
-  expectError("robot: {file: zero_axis.urdf}\n", "robot.file", "joint 'j1': axis is zero",
+  expectScenarioError("robot: {file: zero_axis.urdf}\n", "robot.file", "joint 'j1': axis is zero",
               (dir / "s.yaml").string());
   fs::create_directories(dir / "folder.urdf");
-  expectError("robot: {file: folder.urdf}\n", "robot.file", "not a regular file",
+  expectScenarioError("robot: {file: folder.urdf}\n", "robot.file", "not a regular file",
               (dir / "s.yaml").string());
   writeText(dir / "text.urdf", "hello\n");
-  expectError("robot: {file: text.urdf}\n", "robot.file", "not a robot file",
+  expectScenarioError("robot: {file: text.urdf}\n", "robot.file", "not a robot file",
               (dir / "s.yaml").string());
 }
 
 TEST(ScenarioChain, BadStartAndTarget) {
-  expectError("robot: {model: panda}\nstart: {joints: [0, 0, 0]}\n", "start.joints", "expected 7");
-  expectError("robot: {model: panda}\nstart: {joints: [0, -0.785, 0, -2.356, 0, 1.571, 5]}\n",
+  expectScenarioError("robot: {model: panda}\nstart: {joints: [0, 0, 0]}\n", "start.joints", "expected 7");
+  expectScenarioError("robot: {model: panda}\nstart: {joints: [0, -0.785, 0, -2.356, 0, 1.571, 5]}\n",
               "start.joints", "q7 = 5 rad is outside the limits");
-  expectError("robot: {model: panda}\nstart: [2, 0, 0.5]\n", "start",
+  expectScenarioError("robot: {model: panda}\nstart: [2, 0, 0.5]\n", "start",
               "the start point (2, 0, 0.5) m cannot be reached by panda");
-  expectError("robot: {model: panda}\nstart: fast\n", "start", "expected the tool point");
-  expectError(std::string(kPanda) + "target: [0, 0, 3]\n", "target", "cannot be reached by panda");
-  expectError(std::string(kPanda) + "target: {position: [0.45, 0.15, 0.4], motion: {type: line, "
+  expectScenarioError("robot: {model: panda}\nstart: fast\n", "start", "expected the tool point");
+  expectScenarioError(std::string(kPanda) + "target: [0, 0, 3]\n", "target", "cannot be reached by panda");
+  expectScenarioError(std::string(kPanda) + "target: {position: [0.45, 0.15, 0.4], motion: {type: line, "
                                     "velocity: [1, 0, 0]}}\n",
               "target.motion", "the moving target at t = ");
-  expectError(std::string(kPanda) + kTarget + "obstacles: [{center: [0.45, 0.15, 0.4], radius: 0.02}]\n",
+  expectScenarioError(std::string(kPanda) + kTarget + "obstacles: [{center: [0.45, 0.15, 0.4], radius: 0.02}]\n",
               "target", "inside (or on) obstacles[0]");
-  expectError(std::string(kPanda) + kTarget + "obstacles: [{center: [0.307, 0, 0.487], radius: 0.02}]\n",
+  expectScenarioError(std::string(kPanda) + kTarget + "obstacles: [{center: [0.307, 0, 0.487], radius: 0.02}]\n",
               "start", "the start point");
 }
 
 TEST(ScenarioChain, BadOrientation) {
   const std::string p = std::string(kPanda) + "target:\n  position: [0.45, 0.15, 0.40]\n";
-  expectError(p + "  orientation: {quaternion: [1, 1, 0, 0]}\n", "target.orientation.quaternion",
+  expectScenarioError(p + "  orientation: {quaternion: [1, 1, 0, 0]}\n", "target.orientation.quaternion",
               "not a unit quaternion: its norm is 1.41421");
-  expectError(p + "  orientation: {quaternion: [1, 0, 0]}\n", "target.orientation.quaternion",
+  expectScenarioError(p + "  orientation: {quaternion: [1, 0, 0]}\n", "target.orientation.quaternion",
               "expected 4");
-  expectError(p + "  orientation: {quaternion: [1, 0, 0, 0], rpy: [0, 0, 0]}\n",
+  expectScenarioError(p + "  orientation: {quaternion: [1, 0, 0, 0], rpy: [0, 0, 0]}\n",
               "target.orientation.rpy", "either quaternion or rpy");
-  expectError(p + "  orientation: {}\n", "target.orientation", "expected {quaternion");
-  expectError(p + "  orientation: {rpy: [0, 0, 1000]}\n", "target.orientation.rpy", "100 rad");
-  expectError(std::string(kPanda) + kTarget + "controller: {orientation: {stiffness: 4}}\n",
+  expectScenarioError(p + "  orientation: {}\n", "target.orientation", "expected {quaternion");
+  expectScenarioError(p + "  orientation: {rpy: [0, 0, 1000]}\n", "target.orientation.rpy", "100 rad");
+  expectScenarioError(std::string(kPanda) + kTarget + "controller: {orientation: {stiffness: 4}}\n",
               "controller.orientation", "needs target.orientation");
-  expectError("robot: {model: elbow3}\nstart: [0.3, 0.2, 0.3]\ntarget: [0.5, -0.1, 0.25]\n"
+  expectScenarioError("robot: {model: elbow3}\nstart: [0.3, 0.2, 0.3]\ntarget: [0.5, -0.1, 0.25]\n"
               "success: {rotation_tolerance: 0.1}\n",
               "success.rotation_tolerance", "only for arms from files");
-  expectError("robot: {model: elbow3}\nstart: [0.3, 0.2, 0.3]\n"
+  expectScenarioError("robot: {model: elbow3}\nstart: [0.3, 0.2, 0.3]\n"
               "target: {position: [0.5, -0.1, 0.25], orientation: {rpy: [0, 0, 0]}}\n",
               "target.orientation", "unknown key");
 }
 
 TEST(ScenarioChain, BadController) {
   const std::string p = std::string(kPanda) + kTarget;
-  expectError(p + "controller: {repulsion: {range: 0.1}}\n", "controller.repulsion.gain",
+  expectScenarioError(p + "controller: {repulsion: {range: 0.1}}\n", "controller.repulsion.gain",
               "missing");
-  expectError(p + "controller: {navigation: {gain: 1}}\n", "controller.navigation",
+  expectScenarioError(p + "controller: {navigation: {gain: 1}}\n", "controller.navigation",
               "needs controller.repulsion");
-  expectError(p + "controller: {repulsion: {gain: 3000, range: 0.05}, navigation: {}}\n",
+  expectScenarioError(p + "controller: {repulsion: {gain: 3000, range: 0.05}, navigation: {}}\n",
               "controller.navigation.gain", "missing");
-  expectError(p + "controller: {repulsion: {gain: 3000, range: 0.05}, navigation: {gain: 1, "
+  expectScenarioError(p + "controller: {repulsion: {gain: 3000, range: 0.05}, navigation: {gain: 1, "
                   "trap_time: 0}}\n",
               "controller.navigation.trap_time", "> 0");
-  expectError(p + "controller: {saturation: clip}\n", "controller.saturation",
+  expectScenarioError(p + "controller: {saturation: clip}\n", "controller.saturation",
               "must be one of none | rescale");
-  expectError(p + "controller: {singularity: {threshold: 0.01}}\n", "controller.singularity",
+  expectScenarioError(p + "controller: {singularity: {threshold: 0.01}}\n", "controller.singularity",
               "not available");
-  expectError(p + "controller: {type: joint_pd}\n", "controller.type", "impedance controller only");
-  expectError(p + "controller: {compensation: {inertia: 2}}\n", "controller.compensation.inertia",
+  expectScenarioError(p + "controller: {type: joint_pd}\n", "controller.type", "impedance controller only");
+  expectScenarioError(p + "controller: {compensation: {inertia: 2}}\n", "controller.compensation.inertia",
               "not available");
-  expectError(p + "controller: {compensation: {friction: true}}\n", "controller.compensation.friction",
+  expectScenarioError(p + "controller: {compensation: {friction: true}}\n", "controller.compensation.friction",
               "not available");
-  expectError(p + "controller: {nullspace: {posture: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]}}\n",
+  expectScenarioError(p + "controller: {nullspace: {posture: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]}}\n",
               "controller.nullspace.stiffness", "a posture needs the stiffness");
-  expectError(p + "controller: {nullspace: {stiffness: 2}}\n", "controller.nullspace.posture",
+  expectScenarioError(p + "controller: {nullspace: {stiffness: 2}}\n", "controller.nullspace.posture",
               "pulls toward a posture (7 joint positions");
-  expectError(p + "controller: {nullspace: {posture: [0, 0], stiffness: 2}}\n",
+  expectScenarioError(p + "controller: {nullspace: {posture: [0, 0], stiffness: 2}}\n",
               "controller.nullspace.posture", "expected 7");
-  expectError(p + "controller: {nullspace: {damping: -1}}\n", "controller.nullspace.damping", ">= 0");
-  expectError(p + "controller: {nullspace: {dampign: 1}}\n", "controller.nullspace.dampign",
+  expectScenarioError(p + "controller: {nullspace: {damping: -1}}\n", "controller.nullspace.damping", ">= 0");
+  expectScenarioError(p + "controller: {nullspace: {dampign: 1}}\n", "controller.nullspace.dampign",
               "did you mean 'damping'");
-  expectError(p + "controller: {stiffness: 0}\n", "controller.stiffness", "> 0");
+  expectScenarioError(p + "controller: {stiffness: 0}\n", "controller.stiffness", "> 0");
 }
 
 }  // namespace
